@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.20)
+project(dpc VERSION 0.1.0 DESCRIPTION "Delay-compensating predictive attitude control" LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+set(DPC_MAX_DELAY 64 CACHE STRING "Delay capacity of libdpc in samples (1..65535)")
+set(DPC_MAX_ORDER 4 CACHE STRING "Highest disturbance-predictor order of libdpc")
+option(DPC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+if(NOT DPC_MAX_DELAY MATCHES "^[0-9]+$" OR DPC_MAX_DELAY LESS 1 OR DPC_MAX_DELAY GREATER 65535)
+  message(FATAL_ERROR "DPC_MAX_DELAY must be an integer in 1..65535, got '${DPC_MAX_DELAY}'")
+endif()
+if(NOT DPC_MAX_ORDER MATCHES "^[0-9]+$" OR DPC_MAX_ORDER GREATER 16)
+  message(FATAL_ERROR "DPC_MAX_ORDER must be an integer in 0..16, got '${DPC_MAX_ORDER}'")
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(DpcWarnings)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_subdirectory(core)
+
+if(CMAKE_CROSSCOMPILING)
+  # Target side: library, firmware images and their emulated tests (issue: firmware).
+  enable_testing()
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/firmware/CMakeLists.txt")
+    add_subdirectory(hal)
+    add_subdirectory(firmware)
+  endif()
+else()
+  enable_testing()
+  add_subdirectory(sim_host)
+  add_subdirectory(tests)
+endif()

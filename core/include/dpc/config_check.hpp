@@ -1,0 +1,84 @@
+// Validation of a controller configuration, done in full before anything is written, so
+// that a rejected configuration leaves an existing controller as it was. Init-time only.
+//
+// Checks run in this order and the first failure is returned:
+//   T, delay range, mode, predictor order, omega0, finiteness of A B K L M_d, input limits,
+//   A - B K Schur, I - L B Schur, finiteness of A^h and every A^i B.
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+#include "dpc/controller_params.hpp"
+#include "dpc/finite.hpp"
+#include "dpc/schur.hpp"
+#include "dpc/status.hpp"
+
+namespace dpc {
+
+/// h = h_c / T as a whole number of samples. The quotient must be whole within 1e-9
+/// relative (MODEL.md section 2), or within 8 roundings of Scalar where Scalar is coarser
+/// (0.3f / 0.01f is 30.0000019 in float, and means 30).
+template <typename Scalar>
+Status delay_steps_from_seconds(Scalar delay_s, Scalar sample_period_s, int &delay_steps) {
+    if (!std::isfinite(sample_period_s) || !(sample_period_s > 0)) return Status::BadSamplePeriod;
+    if (!std::isfinite(delay_s) || !(delay_s > 0)) return Status::DelayOutOfRange;
+    const Scalar ratio = delay_s / sample_period_s;
+    if (!(ratio < Scalar(std::numeric_limits<int>::max()))) return Status::DelayOutOfRange;
+    const Scalar nearest = std::round(ratio);
+    const Scalar eps8 = Scalar(8) * std::numeric_limits<Scalar>::epsilon();
+    const Scalar tolerance = (eps8 > Scalar(1e-9) ? eps8 : Scalar(1e-9)) * nearest;
+    if (!(std::fabs(ratio - nearest) <= tolerance)) return Status::DelayNotWhole;
+    if (nearest < Scalar(1)) return Status::DelayOutOfRange;
+    delay_steps = static_cast<int>(nearest);
+    return Status::Ok;
+}
+
+/// Are A^h and A^i B (i < h) all finite? Walks the powers without storing them.
+template <typename Scalar, int NX, int NU>
+bool horizon_powers_finite(const Eigen::Matrix<Scalar, NX, NX> &A, const Eigen::Matrix<Scalar, NX, NU> &B,
+                           int delay_steps) {
+    Eigen::Matrix<Scalar, NX, NU> A_i_B = B;
+    Eigen::Matrix<Scalar, NX, NX> A_i = Eigen::Matrix<Scalar, NX, NX>::Identity();
+    bool finite = true;
+    for (int i = 0; i < delay_steps; ++i) {
+        finite &= all_finite(A_i_B);
+        A_i_B = (A * A_i_B).eval();
+        A_i = (A * A_i).eval();
+    }
+    return finite && all_finite(A_i);
+}
+
+template <typename Scalar, int NU>
+bool input_limits_valid(const Eigen::Matrix<Scalar, NU, 1> &u_min, const Eigen::Matrix<Scalar, NU, 1> &u_max) {
+    const Scalar inf = std::numeric_limits<Scalar>::infinity();
+    for (int i = 0; i < NU; ++i) {
+        const Scalar lo = u_min(i), hi = u_max(i);
+        if (std::isnan(lo) || std::isnan(hi) || lo == inf || hi == -inf || !(lo <= hi)) return false;
+    }
+    return true;
+}
+
+template <int Capacity, int MaxOrder, typename Scalar, int NX, int NU>
+Status check_params(const ControllerParams<Scalar, NX, NU> &p) {
+    using MatXX = Eigen::Matrix<Scalar, NX, NX>;
+    using MatUU = Eigen::Matrix<Scalar, NU, NU>;
+    const Scalar T = p.sample_period_s;
+    if (!std::isfinite(T) || !(T > 0)) return Status::BadSamplePeriod;
+    if (p.delay_steps < 1 || p.delay_steps > Capacity) return Status::DelayOutOfRange;
+    if (!is_valid_mode(static_cast<int>(p.mode))) return Status::BadMode;
+    if (p.predictor_order < 0 || p.predictor_order > MaxOrder) return Status::OrderOutOfRange;
+    // The Taylor remainder needs r <= h - 2 (eq. (15)); only the proposed mode predicts.
+    if (p.mode == Mode::Proposed && p.predictor_order > p.delay_steps - 2) return Status::OrderOutOfRange;
+    const Scalar w0 = p.omega0_rad_s;
+    if (!std::isfinite(w0) || !(w0 > 0) || !(w0 * T < Scalar(2))) return Status::BadOmega0;
+    if (!all_finite(p.A) || !all_finite(p.B) || !all_finite(p.K) || !all_finite(p.L) || !all_finite(p.trim_input))
+        return Status::NonFiniteConfig;
+    if (!input_limits_valid<Scalar, NU>(p.u_min, p.u_max)) return Status::BadInputLimits;
+    if (!is_schur_stable<Scalar, NX>(MatXX(p.A - p.B * p.K))) return Status::ClosedLoopNotSchur;
+    if (!is_schur_stable<Scalar, NU>(MatUU(MatUU::Identity() - p.L * p.B))) return Status::ObserverNotSchur;
+    if (!horizon_powers_finite<Scalar, NX, NU>(p.A, p.B, p.delay_steps)) return Status::PrecomputeOverflow;
+    return Status::Ok;
+}
+
+}  // namespace dpc

@@ -1,0 +1,197 @@
+// The delay-compensating predictive controller of the paper (MODEL.md section 3) and its
+// four baselines (section 4), one step at a time.
+//
+//   dhat(k)  disturbance observer                                   (3a, eq. 6)
+//   Dhat(k)  predicted disturbance dhat(k+h|k)                      (3b, eqs. 8-22)
+//   xp(k)    delay-horizon prediction of x(k+h)                     (3c, eq. 5)
+//   chi(k)   xp(k) corrected by the error of xp(k-h) on x(k)        (3d, eq. 29)
+//   u(k)   = -K (chi(k) - x_d(k+h)) - Dhat(k) - M_d [+ u_ff], saturated   (3e, eq. 34)
+//   histories of u + M_d, w = u + M_d + Dhat and xp                 (3f)
+//
+// Constants (fixed at init) and State (advanced by step) are separate members; the caller
+// owns the object, which holds no pointer and can live in static memory. No heap, no
+// exceptions, no I/O. Every step does the same arithmetic for a given mode; a step whose
+// inputs or results are not finite changes nothing and returns the safe command.
+#pragma once
+
+#include <cstdint>
+
+#include "dpc/config_check.hpp"
+#include "dpc/delay_predictor.hpp"
+#include "dpc/disturbance_observer.hpp"
+#include "dpc/disturbance_predictor.hpp"
+#include "dpc/finite.hpp"
+#include "dpc/ring_buffer.hpp"
+
+namespace dpc {
+
+template <typename Scalar_, int NX_, int NU_, int Capacity_, int MaxOrder_>
+class Controller {
+public:
+    using Scalar = Scalar_;
+    static constexpr int NX = NX_, NU = NU_, Capacity = Capacity_, MaxOrder = MaxOrder_;
+    using D = Dims<Scalar, NX, NU>;
+    using VecX = typename D::VecX;
+    using VecU = typename D::VecU;
+    using MatUX = typename D::MatUX;
+    using Params = ControllerParams<Scalar, NX, NU>;
+    using Observer = DisturbanceObserver<Scalar, NX, NU>;
+    using Predictor = DisturbancePredictor<Scalar, NU, MaxOrder>;
+    using Horizon = DelayPredictor<Scalar, NX, NU, Capacity>;
+
+    /// What the last accepted step computed (all zero before the first one).
+    struct Telemetry {
+        VecU dhat;            ///< [input units] disturbance estimate dhat(k)
+        VecU dpred;           ///< [input units] Dhat(k), the disturbance the mode uses (0 if none)
+        VecX chi;             ///< [rad, rad/s] the state the feedback acts on
+        VecX xp;              ///< [rad, rad/s] delay-horizon prediction xp(k) of x(k+h)
+        VecU u;               ///< [input units] applied command u(k), trim included
+        std::uint32_t steps;  ///< accepted steps since init or reset (saturates)
+    };
+
+    /// Non-real-time. Validates everything first; on failure the controller is unchanged.
+    Status init(const Params &p) {
+        const Status s = check_params<Capacity, MaxOrder>(p);
+        if (!ok(s)) return s;
+        Constants &c = constants_;
+        c.initialized = true;
+        c.mode = p.mode;
+        c.h = p.delay_steps;
+        c.K = p.K;
+        c.trim = p.trim_input;
+        c.u_min = p.u_min;
+        c.u_max = p.u_max;
+        c.observer.configure(p.A, p.B, p.L);
+        c.predictor.configure(p.sample_period_s, p.delay_steps, p.predictor_order, p.omega0_rad_s);
+        c.horizon.configure(p.A, p.B, p.delay_steps);
+        reset();
+        return Status::Ok;
+    }
+
+    /// Back to sample 0 with the same configuration: u(j) = -M_d for j < 0 (zero net input),
+    /// Dhat(j) = 0, z(0) = L x(0) at the next step. Bounded time, no allocation.
+    void reset() {
+        State &s = state_;
+        s.observer = Observer::initial_state();
+        s.predictor = Predictor::initial_state();
+        s.net_input.fill(VecU::Zero());
+        s.horizon_input.fill(VecU::Zero());
+        s.predictions.fill(VecX::Zero());
+        s.last = Telemetry{VecU::Zero(), VecU::Zero(), VecX::Zero(), VecX::Zero(), VecU::Zero(), 0};
+    }
+
+    /// One control period. x = x(k); x_ref = x_d(k+h) (x_d(k) in mode None); u_ff is an
+    /// optional feedforward added before saturation (nullptr for none). On success u_out is
+    /// the command to apply now, trim included. On failure u_out = safe_command() and the
+    /// controller is unchanged. Real-time: the same operations at every step of a mode.
+    Status step(const VecX &x, const VecX &x_ref, const VecU *u_ff, VecU &u_out) {
+        const Constants &c = constants_;
+        const State &s = state_;
+        if (!c.initialized) {
+            u_out.setZero();
+            return Status::NotInitialized;
+        }
+        if (!all_finite(x)) return reject(Status::NonFiniteState, u_out);
+        if (!all_finite(x_ref)) return reject(Status::NonFiniteReference, u_out);
+        if (u_ff != nullptr && !all_finite(*u_ff)) return reject(Status::NonFiniteFeedforward, u_out);
+
+        // (3a) disturbance observer, fed with the input acting now: u(k-h) + M_d.
+        VecU dhat;
+        typename Observer::State observer_next;
+        c.observer.update(s.observer, x, s.net_input.newest(c.h - 1), dhat, observer_next);
+
+        // (3b) the disturbance the mode lets into the prediction and the control law.
+        VecU Dhat = VecU::Zero();
+        typename Predictor::State predictor_next = s.predictor;
+        if (c.mode == Mode::Proposed) {
+            c.predictor.update(s.predictor, dhat, Dhat, predictor_next);
+        } else if (c.mode == Mode::DobHold) {
+            Dhat = dhat;
+        }
+
+        // (3c) xp(k) = A^h x(k) + sum A^i B w(k-1-i); dob-hold holds dhat(k) over the horizon.
+        VecX xp = c.horizon.predict(x, s.horizon_input);
+        if (c.mode == Mode::DobHold) xp.noalias() += c.horizon.horizon_input_sum() * dhat;
+
+        // (3d) chi(k) = xp(k) + (x(k) - xp(k-h)) once xp(k-h) exists. The "exists" test is
+        // a 0/1 weight rather than a branch, so steps before and after k = h cost the same.
+        VecX chi;
+        if (c.mode == Mode::None) {
+            chi = x;
+        } else if (uses_prediction_correction(c.mode)) {
+            const Scalar have_past_prediction = s.last.steps >= static_cast<std::uint32_t>(c.h) ? Scalar(1) : Scalar(0);
+            chi = xp + have_past_prediction * (x - s.predictions.newest(c.h - 1));
+        } else {
+            chi = xp;
+        }
+
+        // (3e) control law, then saturation; the applied u is what every history records.
+        VecU u = -(c.K * (chi - x_ref)) - Dhat - c.trim;
+        if (u_ff != nullptr) u += *u_ff;
+        u = u.cwiseMax(c.u_min).cwiseMin(c.u_max);
+        const VecU net_input = u + c.trim;
+        const VecU horizon_input = (c.mode == Mode::Proposed) ? VecU(net_input + Dhat) : net_input;
+
+        const bool results_finite = all_finite(u) & all_finite(xp) & all_finite(chi) & all_finite(horizon_input) &
+                                    all_finite(observer_next.z) & all_finite(predictor_next);
+        if (!results_finite) return reject(Status::StepOverflow, u_out);
+
+        // (3f) commit.
+        State &w = state_;
+        w.observer = observer_next;
+        w.predictor = predictor_next;
+        w.net_input.push(net_input);
+        w.horizon_input.push(horizon_input);
+        w.predictions.push(xp);
+        const std::uint32_t steps = w.last.steps;
+        w.last = Telemetry{dhat, Dhat, chi, xp, u, steps + (steps != UINT32_MAX ? 1u : 0u)};
+        u_out = u;
+        return Status::Ok;
+    }
+
+    /// The command returned by a rejected step: the trim -M_d (zero net moment as modelled),
+    /// clamped to the input limits. (A never-initialized controller returns zeros.)
+    VecU safe_command() const {
+        const Constants &c = constants_;
+        return c.initialized ? VecU((-c.trim).cwiseMax(c.u_min).cwiseMin(c.u_max)) : VecU::Zero();
+    }
+
+    const Telemetry &telemetry() const { return state_.last; }
+    bool initialized() const { return constants_.initialized; }
+    Mode mode() const { return constants_.mode; }
+    int delay_steps() const { return constants_.h; }
+    const Horizon &horizon() const { return constants_.horizon; }
+    const Predictor &predictor() const { return constants_.predictor; }
+    const Observer &observer() const { return constants_.observer; }
+
+private:
+    struct Constants {
+        bool initialized = false;
+        Mode mode;
+        int h;
+        MatUX K;
+        VecU trim;
+        VecU u_min, u_max;
+        Observer observer;
+        Predictor predictor;
+        Horizon horizon;
+    };
+    struct State {
+        typename Observer::State observer;
+        typename Predictor::State predictor;
+        RingBuffer<VecU, Capacity> net_input;      ///< u(j) + M_d, j = k-1, k-2, ...
+        RingBuffer<VecU, Capacity> horizon_input;  ///< w(j) = u(j) + M_d + Dhat(j) (Dhat only in proposed)
+        RingBuffer<VecX, Capacity> predictions;    ///< xp(j)
+        Telemetry last;
+    };
+
+    Status reject(Status why, VecU &u_out) const {
+        u_out = safe_command();
+        return why;
+    }
+
+    Constants constants_;
+    State state_;
+};
+
+}  // namespace dpc

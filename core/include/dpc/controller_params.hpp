@@ -1,0 +1,37 @@
+// Everything a controller is configured with. Plain data owned by the caller; the
+// controller copies what it needs at init and never refers back to it.
+#pragma once
+
+#include <limits>
+
+#include "dpc/dims.hpp"
+#include "dpc/mode.hpp"
+
+namespace dpc {
+
+template <typename Scalar, int NX, int NU>
+struct ControllerParams {
+    using D = Dims<Scalar, NX, NU>;
+
+    Scalar sample_period_s;                ///< [s] T
+    int delay_steps;                       ///< [samples] h = h_c / T, 1 <= h <= capacity
+    typename D::MatXX A;                   ///< discrete state matrix
+    typename D::MatXU B;                   ///< discrete input matrix (B_d = B: matched disturbance)
+    typename D::MatUX K;                   ///< state feedback, u = -K (chi - x_ref); A - B K Schur
+    typename D::MatUX L;                   ///< observer gain; I - L B Schur
+    typename D::VecU trim_input;           ///< [input units] M_d, the known constant disturbance
+    int predictor_order;                   ///< r, 0 <= r <= min(h - 2, MaxOrder)
+    Scalar omega0_rad_s;                   ///< [rad/s] predictor pole: eig(A_p) = 1 - omega0 T
+    Mode mode;
+    typename D::VecU u_min;                ///< [input units] lower limits, -Inf for none
+    typename D::VecU u_max;                ///< [input units] upper limits, +Inf for none
+};
+
+/// Limits that never bind.
+template <typename Scalar, int NU>
+Eigen::Matrix<Scalar, NU, 1> no_input_limit(bool upper) {
+    const Scalar inf = std::numeric_limits<Scalar>::infinity();
+    return Eigen::Matrix<Scalar, NU, 1>::Constant(upper ? inf : -inf);
+}
+
+}  // namespace dpc

@@ -1,0 +1,65 @@
+// Delay-horizon state prediction, eq. (5) / MODEL.md section 3c:
+//   xp(k) = A^h x(k) + sum_{i=0}^{h-1} A^i B w(k-1-i),   w(j) = u(j) + M_d + Dhat(j)
+// A^h and the table A^i B (i < h) are formed once at init; a step is then h products of
+// an NX x NU block with a stored input, i.e. h*NX*NU multiply-adds, the same every step.
+#pragma once
+
+#include "dpc/dims.hpp"
+#include "dpc/ring_buffer.hpp"
+
+namespace dpc {
+
+template <typename Scalar, int NX, int NU, int Capacity>
+class DelayPredictor {
+public:
+    using D = Dims<Scalar, NX, NU>;
+    using VecX = typename D::VecX;
+    using VecU = typename D::VecU;
+    using MatXX = typename D::MatXX;
+    using MatXU = typename D::MatXU;
+    using InputHistory = RingBuffer<VecU, Capacity>;
+
+    /// Init-time. Precondition: 1 <= delay_steps <= Capacity (the configuration checks).
+    void configure(const MatXX &A, const MatXU &B, int delay_steps) {
+        h_ = delay_steps;
+        MatXU A_i_B = B;
+        horizon_input_sum_.setZero();
+        for (int i = 0; i < Capacity; ++i) {
+            if (i < h_) {
+                table_[i] = A_i_B;
+                horizon_input_sum_ += A_i_B;
+                A_i_B = (A * A_i_B).eval();
+            } else {
+                table_[i].setZero();  // never read; kept defined
+            }
+        }
+        A_h_.setIdentity();
+        for (int i = 0; i < h_; ++i) A_h_ = (A * A_h_).eval();
+    }
+
+    /// xp = A^h x + sum_{i<h} A^i B w(k-1-i), where `horizon_inputs.newest(i)` is w(k-1-i).
+    /// Real-time: h table products, walked as at most two contiguous runs.
+    VecX predict(const VecX &x, const InputHistory &horizon_inputs) const {
+        VecX xp = A_h_ * x;
+        const typename InputHistory::Window w = horizon_inputs.window(h_);
+        const MatXU *A_i_B = table_;
+        for (int n = 0; n < w.first_count; ++n) xp.noalias() += A_i_B[n] * w.first[n];
+        A_i_B += w.first_count;
+        for (int n = 0; n < w.second_count; ++n) xp.noalias() += A_i_B[n] * w.second[n];
+        return xp;
+    }
+
+    int delay_steps() const { return h_; }
+    const MatXX &A_h() const { return A_h_; }
+    const MatXU &A_i_B(int i) const { return table_[i]; }
+    /// sum_{i<h} A^i B: the response to an input held over the whole horizon (dob-hold mode).
+    const MatXU &horizon_input_sum() const { return horizon_input_sum_; }
+
+private:
+    MatXU table_[Capacity];
+    MatXX A_h_;
+    MatXU horizon_input_sum_;
+    int h_ = 0;
+};
+
+}  // namespace dpc

@@ -1,0 +1,196 @@
+/*
+ * dpc: delay-compensating predictive attitude control for an unmanned helicopter.
+ * C99 API over the single-precision core. The firmware contract.
+ *
+ * Conventions
+ *   - Matrices are float arrays in row-major order: A[i*6 + j] is A(i, j).
+ *   - SI units; angles in rad. State x = [phi theta psi p q r] (rad, rad/s);
+ *     input u = [u1 u2 u3] = [lateral cyclic (rad), longitudinal cyclic (rad), tail thrust (N)].
+ *   - Disturbances are in input units (matched: B_d = B).
+ *   - No function allocates, blocks, prints or aborts. Every fallible function returns a
+ *     dpc_status_t; dpc_status_str() names every value.
+ *
+ * Real-time class
+ *   dpc_step, dpc_telemetry, dpc_safe_command: real-time, bounded and data-independent.
+ *   dpc_init, dpc_reset, dpc_config_paper, dpc_heli_model, dpc_delay_steps: init-time.
+ *
+ * Typical loop (one period T):
+ *     static dpc_t ctl;                       // static storage, no heap
+ *     dpc_config_t cfg; dpc_config_paper(&cfg);
+ *     if (dpc_init(&ctl, &cfg) != DPC_OK) { ... }
+ *     for (;;) {
+ *         read x(k); form x_ref = x_d(k + h);
+ *         dpc_status_t s = dpc_step(&ctl, x, x_ref, NULL, u);
+ *         apply u (also when s != DPC_OK: u then holds the documented safe command);
+ *     }
+ */
+#ifndef DPC_DPC_H
+#define DPC_DPC_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "dpc/dpc_build_config.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define DPC_NX 6 /**< state dimension */
+#define DPC_NU 3 /**< input dimension */
+
+/** Controller variants (see MODEL.md section 4). */
+typedef enum {
+    DPC_MODE_PROPOSED = 0,  /**< DOB + disturbance predictor + corrected state prediction */
+    DPC_MODE_DOB_HOLD = 1,  /**< DOB estimate held over the delay horizon */
+    DPC_MODE_CORRECTED = 2, /**< prediction corrected by its own past error, no disturbance term */
+    DPC_MODE_CLASSIC = 3,   /**< plain delay-horizon prediction, eq. (5) without disturbance */
+    DPC_MODE_NONE = 4       /**< no prediction (diverges with the paper's 0.3 s delay) */
+} dpc_mode_t;
+
+/** Result codes. DPC_OK is 0; every error is negative and names one cause.
+ *  Configuration errors (from dpc_init) are listed in the order dpc_init checks them. */
+typedef enum {
+    DPC_OK = 0,
+    DPC_ERR_NULL_POINTER = -1,           /**< a required pointer argument is NULL */
+    DPC_ERR_NOT_INITIALIZED = -2,        /**< dpc_init never succeeded on this storage */
+    DPC_ERR_SAMPLE_PERIOD = -3,          /**< T not finite or T <= 0 */
+    DPC_ERR_DELAY_RANGE = -4,            /**< delay_steps == 0 or > DPC_MAX_DELAY (or delay <= 0 s) */
+    DPC_ERR_DELAY_NOT_WHOLE = -5,        /**< dpc_delay_steps: h_c / T is not a whole number */
+    DPC_ERR_ORDER_RANGE = -6,            /**< predictor_order > DPC_MAX_ORDER, or > delay_steps - 2 in PROPOSED */
+    DPC_ERR_OMEGA0 = -7,                 /**< omega0 not finite, <= 0, or omega0 * T >= 2 */
+    DPC_ERR_MODE = -8,                   /**< mode is not a dpc_mode_t value */
+    DPC_ERR_NONFINITE_CONFIG = -9,       /**< NaN/Inf in A, B, K, L or Md */
+    DPC_ERR_INPUT_LIMITS = -10,          /**< u_min > u_max, NaN limit, u_min = +Inf or u_max = -Inf */
+    DPC_ERR_CLOSED_LOOP_UNSTABLE = -11,  /**< A - B K is not Schur stable */
+    DPC_ERR_OBSERVER_UNSTABLE = -12,     /**< I - L B is not Schur stable */
+    DPC_ERR_MODEL_PARAMS = -13,          /**< dpc_heli_model: non-finite or non-physical parameters */
+    DPC_ERR_PRECOMPUTE_OVERFLOW = -14,   /**< A^h or some A^i B overflows float */
+    DPC_ERR_NONFINITE_STATE = -15,       /**< dpc_step: x holds a NaN/Inf */
+    DPC_ERR_NONFINITE_REFERENCE = -16,   /**< dpc_step: x_ref holds a NaN/Inf */
+    DPC_ERR_NONFINITE_FEEDFORWARD = -17, /**< dpc_step: u_ff holds a NaN/Inf */
+    DPC_ERR_STEP_OVERFLOW = -18          /**< dpc_step: finite inputs but the arithmetic overflowed */
+} dpc_status_t;
+
+/** A fixed sentence for every status; "unknown status code" for other values. Never NULL. */
+const char *dpc_status_str(dpc_status_t status);
+
+/** "proposed", "dob-hold", "corrected", "classic", "none"; "unknown" for other values. */
+const char *dpc_mode_str(dpc_mode_t mode);
+
+/** Controller configuration. The caller owns it; dpc_init copies what it needs. */
+typedef struct {
+    float T;                 /**< [s] sample period, > 0 */
+    uint16_t delay_steps;    /**< [samples] input delay h, 1 <= h <= DPC_MAX_DELAY */
+    float A[36];             /**< discrete state matrix, row-major 6x6 */
+    float B[18];             /**< discrete input matrix, row-major 6x3 (B_d = B) */
+    float K[18];             /**< feedback gain, row-major 3x6: u = -K (chi - x_ref); A - B K Schur */
+    float L[18];             /**< observer gain, row-major 3x6; I - L B Schur */
+    float Md[3];             /**< [input units] known constant disturbance (trim) M_d */
+    uint8_t predictor_order; /**< r, 0 <= r <= DPC_MAX_ORDER; also r <= h - 2 in PROPOSED */
+    float omega0;            /**< [rad/s] predictor pole, 0 < omega0 T < 2 */
+    dpc_mode_t mode;
+    float u_min[3]; /**< [input units] lower limits on u (trim included); -INFINITY for none */
+    float u_max[3]; /**< [input units] upper limits on u; +INFINITY for none */
+} dpc_config_t;
+
+/** The paper's Sec. IV configuration (MODEL.md section 5): T = 0.01 s, h = 30, Euler model
+ *  of the paper's helicopter with m = 10 kg and C_mr = 3.8 N m as a known trim, Table II's
+ *  K and L, r = 2, omega0 = 0.35 rad/s, PROPOSED mode, no saturation. NULL: no effect. */
+void dpc_config_paper(dpc_config_t *cfg);
+
+/** Helicopter parameters (Table I of the paper plus mass and counter torque). */
+typedef struct {
+    float Ixx, Iyy, Izz, Ixz; /**< [kg m^2] fuselage inertia */
+    float K_beta;             /**< [N m/rad] hub stiffness */
+    float I_beta;             /**< [kg m^2] blade flap inertia */
+    float gamma_beta;         /**< [-] Lock number */
+    float S_beta;             /**< [-] stiffness number */
+    float h_R;                /**< [m] hub height above the centre of gravity */
+    float l_T;                /**< [m] tail-rotor arm */
+    float n_blades;           /**< [-] number of main-rotor blades */
+    float mass;               /**< [kg] so that the hover thrust is m g */
+    float gravity;            /**< [m/s^2] */
+    float C_mr;               /**< [N m] main-rotor counter torque */
+} dpc_heli_params_t;
+
+/** Table I with m = 10 kg, g = 9.81 m/s^2, C_mr = 3.8 N m. NULL: no effect. */
+void dpc_heli_params_paper(dpc_heli_params_t *params);
+
+/** Discrete model x(k+1) = A x(k) + B [u(k-h) + Md + d(k)] for sample period T.
+ *  zoh = 0: forward Euler (the paper's); zoh != 0: exact zero-order hold.
+ *  Errors: DPC_ERR_NULL_POINTER, DPC_ERR_SAMPLE_PERIOD, DPC_ERR_MODEL_PARAMS,
+ *  DPC_ERR_PRECOMPUTE_OVERFLOW; on error the outputs are not written. */
+dpc_status_t dpc_heli_model(const dpc_heli_params_t *params, float T, int zoh, float A[36], float B[18],
+                            float Md[3]);
+
+/** h = delay_s / T, which must be whole within float rounding (1e-9 relative in double).
+ *  Errors: DPC_ERR_NULL_POINTER, DPC_ERR_SAMPLE_PERIOD, DPC_ERR_DELAY_RANGE (delay_s <= 0,
+ *  not finite, or h > 65535), DPC_ERR_DELAY_NOT_WHOLE; on error *delay_steps is not written. */
+dpc_status_t dpc_delay_steps(float delay_s, float T, uint16_t *delay_steps);
+
+/** Bytes of opaque storage for one controller at the built capacity (see dpc_storage_size). */
+#define DPC_STORAGE_BYTES (120u * DPC_MAX_DELAY + 20u * (DPC_MAX_ORDER + 1u) + 800u)
+
+#if defined(__GNUC__) || defined(__clang__)
+#define DPC_STORAGE_ALIGN __attribute__((aligned(16)))
+#else
+#define DPC_STORAGE_ALIGN
+#endif
+
+/** One controller: configuration-derived constants and state. A complete type of fixed
+ *  size, meant for static storage; its contents are private. */
+typedef struct {
+    DPC_STORAGE_ALIGN unsigned char opaque[DPC_STORAGE_BYTES];
+} dpc_t;
+
+/** sizeof the controller object inside dpc_t (<= DPC_STORAGE_BYTES). */
+size_t dpc_storage_size(void);
+
+/** Validates *cfg in full, then sets the controller up and resets it (u(j) = -Md for j < 0).
+ *  On any error the storage is left exactly as it was: a controller that was running keeps
+ *  its previous configuration and state; fresh storage stays uninitialized.
+ *  Errors: DPC_ERR_NULL_POINTER, then the configuration errors in the order listed above. */
+dpc_status_t dpc_init(dpc_t *self, const dpc_config_t *cfg);
+
+/** Back to sample 0 with the same configuration. NULL or uninitialized: no effect. */
+void dpc_reset(dpc_t *self);
+
+/** One control period at sample k.
+ *    x      x(k), the measured state.
+ *    x_ref  x_d(k+h), the desired state h samples ahead (x_d(k) in DPC_MODE_NONE).
+ *    u_ff   optional feedforward added before saturation (NULL for none).
+ *    u_out  the command to apply now, trim included.
+ *  On DPC_OK the controller has advanced one sample. On any error it has NOT advanced
+ *  (its state is bit-for-bit unchanged) and u_out, if not NULL, holds the safe command:
+ *    - DPC_ERR_NULL_POINTER (self, x or x_ref NULL) with self initialized, and
+ *      DPC_ERR_NONFINITE_STATE, _REFERENCE, _FEEDFORWARD, DPC_ERR_STEP_OVERFLOW:
+ *      the trim hold -Md clamped to [u_min, u_max] (zero net moment as modelled);
+ *    - self NULL or DPC_ERR_NOT_INITIALIZED: zeros.
+ *  After a rejected step the input history no longer matches what the plant receives if
+ *  the safe command is applied; call dpc_reset() before resuming closed-loop control. */
+dpc_status_t dpc_step(dpc_t *self, const float x[6], const float x_ref[6], const float u_ff[3], float u_out[3]);
+
+/** What the last accepted step computed (zeros before the first). */
+typedef struct {
+    float dhat[3];  /**< [input units] disturbance estimate dhat(k) */
+    float dpred[3]; /**< [input units] Dhat(k) as used by the mode: prediction dhat(k+h|k) in
+                         PROPOSED, dhat(k) in DOB_HOLD, 0 otherwise */
+    float chi[6];   /**< [rad, rad/s] state the feedback acted on */
+    float xp[6];    /**< [rad, rad/s] prediction xp(k) of x(k+h) */
+    float u[3];     /**< [input units] command u(k), trim included */
+    uint32_t steps; /**< accepted steps since init or reset (saturates at UINT32_MAX) */
+} dpc_telemetry_t;
+
+/** Errors: DPC_ERR_NULL_POINTER, DPC_ERR_NOT_INITIALIZED (*out then zeroed). */
+dpc_status_t dpc_telemetry(const dpc_t *self, dpc_telemetry_t *out);
+
+/** The command a rejected step returns (see dpc_step). Errors: DPC_ERR_NULL_POINTER,
+ *  DPC_ERR_NOT_INITIALIZED (u_out then zeroed). */
+dpc_status_t dpc_safe_command(const dpc_t *self, float u_out[3]);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* DPC_DPC_H */

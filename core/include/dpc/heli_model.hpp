@@ -1,0 +1,106 @@
+// Linearized attitude dynamics of the unmanned helicopter, eqs. (1)-(3) of the paper as
+// read in MODEL.md section 1 (kappa with + T_mr h_R, correction 1). Init-time code only.
+#pragma once
+
+#include <cmath>
+
+#include <Eigen/LU>
+
+#include "dpc/dims.hpp"
+#include "dpc/status.hpp"
+
+namespace dpc {
+
+/// Physical parameters: Table I of the paper plus the mass and counter torque MODEL.md adds.
+template <typename Scalar>
+struct HeliParams {
+    Scalar Ixx;            ///< [kg m^2] roll inertia
+    Scalar Iyy;            ///< [kg m^2] pitch inertia
+    Scalar Izz;            ///< [kg m^2] yaw inertia
+    Scalar Ixz;            ///< [kg m^2] roll-yaw product of inertia
+    Scalar K_beta;         ///< [N m/rad] hub stiffness
+    Scalar I_beta;         ///< [kg m^2] blade flap inertia
+    Scalar gamma_beta;     ///< [-] Lock number
+    Scalar S_beta;         ///< [-] stiffness number
+    Scalar h_R;            ///< [m] hub height above the centre of gravity
+    Scalar l_T;            ///< [m] tail-rotor arm
+    Scalar n_blades;       ///< [-] number of main-rotor blades (N_b / 2 multiplies K_beta)
+    Scalar mass;           ///< [kg] helicopter mass, so that hover thrust T_mr = m g
+    Scalar gravity;        ///< [m/s^2]
+    Scalar C_mr;           ///< [N m] main-rotor counter torque, a known trim
+};
+
+/// The paper's helicopter (Table I) with MODEL.md's m = 10 kg and C_mr = 3.8 N m.
+template <typename Scalar>
+constexpr HeliParams<Scalar> paper_heli_params() {
+    return HeliParams<Scalar>{Scalar(0.3173), Scalar(1.483),  Scalar(1.539), Scalar(-0.0519),
+                              Scalar(3),      Scalar(0.01931), Scalar(1.0028), Scalar(0.0229),
+                              Scalar(0.21),   Scalar(0.7978), Scalar(2),      Scalar(10),
+                              Scalar(9.81),   Scalar(3.8)};
+}
+
+/// [rad/s] main-rotor speed implied by the stiffness number: sqrt(8 K_beta / (gamma I_beta S)).
+template <typename Scalar>
+Scalar rotor_speed_rad_s(const HeliParams<Scalar> &p) {
+    return std::sqrt(Scalar(8) * p.K_beta / (p.gamma_beta * p.I_beta * p.S_beta));
+}
+
+/// [N m/rad] effective flapping stiffness kappa = ((N_b/2) K_beta + m g h_R) / (1 + S^2).
+template <typename Scalar>
+Scalar flap_stiffness_N_m_rad(const HeliParams<Scalar> &p) {
+    const Scalar rotor_thrust_N = p.mass * p.gravity;
+    return ((p.n_blades / Scalar(2)) * p.K_beta + rotor_thrust_N * p.h_R) / (Scalar(1) + p.S_beta * p.S_beta);
+}
+
+template <typename Scalar>
+Status validate_heli_params(const HeliParams<Scalar> &p) {
+    const Scalar all[] = {p.Ixx,   p.Iyy, p.Izz,      p.Ixz,  p.K_beta,  p.I_beta,  p.gamma_beta,
+                          p.S_beta, p.h_R, p.l_T, p.n_blades, p.mass, p.gravity, p.C_mr};
+    for (Scalar v : all)
+        if (!std::isfinite(v)) return Status::BadModelParams;
+    const bool inertia_positive_definite = p.Ixx > 0 && p.Iyy > 0 && p.Izz > 0 && p.Ixx * p.Izz > p.Ixz * p.Ixz;
+    const bool rotor_physical = p.K_beta > 0 && p.I_beta > 0 && p.gamma_beta > 0 && p.S_beta > 0 &&
+                                p.n_blades > 0 && p.mass > 0 && p.gravity >= 0 && p.l_T > 0;
+    if (!inertia_positive_definite || !rotor_physical) return Status::BadModelParams;
+    if (!(flap_stiffness_N_m_rad(p) > 0)) return Status::BadModelParams;  // a net negative hub spring
+    return Status::Ok;
+}
+
+/// Continuous model x' = A_c x + B_c [u(t - h_c) + M_d + d(t)] (MODEL.md section 1).
+/// Call validate_heli_params first; this function assumes valid parameters.
+template <typename Scalar>
+void continuous_heli_model(const HeliParams<Scalar> &p, typename HeliDims<Scalar>::MatXX &A_c,
+                           typename HeliDims<Scalar>::MatXU &B_c) {
+    using Mat3 = Eigen::Matrix<Scalar, 3, 3>;
+    const Scalar Omega = rotor_speed_rad_s(p);
+    const Scalar kappa = flap_stiffness_N_m_rad(p);
+    const Scalar g = p.gamma_beta, S = p.S_beta;
+
+    Mat3 I_H;
+    I_H << p.Ixx, 0, p.Ixz,  //
+        0, p.Iyy, 0,         //
+        p.Ixz, 0, p.Izz;
+    Mat3 D;  // rotor aerodynamic damping and cross-coupling
+    D << g * S + 16, g - 16 * S, 0,  //
+        16 * S - g, g * S + 16, 0,   //
+        0, 0, 0;
+    Mat3 G;  // cyclic-to-moment mixing; the tail thrust acts through the arm l_T
+    G << 1, -S, 0,  //
+        S, 1, 0,    //
+        0, 0, p.l_T / kappa;
+    const Mat3 I_H_inv = I_H.inverse();
+
+    A_c.setZero();
+    A_c.template block<3, 3>(0, 3).setIdentity();
+    A_c.template block<3, 3>(3, 3) = -(kappa / (Omega * g)) * I_H_inv * D;
+    B_c.setZero();
+    B_c.template block<3, 3>(3, 0) = kappa * I_H_inv * G;
+}
+
+/// [input units] the known counter torque as an equivalent tail thrust: M_d = [0, 0, C_mr / l_T].
+template <typename Scalar>
+typename HeliDims<Scalar>::VecU trim_disturbance_input(const HeliParams<Scalar> &p) {
+    return typename HeliDims<Scalar>::VecU(Scalar(0), Scalar(0), p.C_mr / p.l_T);
+}
+
+}  // namespace dpc

@@ -1,0 +1,30 @@
+// The five controllers of the study (MODEL.md section 4), all run by the same code.
+#pragma once
+
+namespace dpc {
+
+enum class Mode : int {
+    Proposed = 0,   ///< DOB + disturbance predictor + corrected prediction (section 3 in full)
+    DobHold = 1,    ///< DOB estimate held over the horizon, no disturbance prediction
+    Corrected = 2,  ///< prediction corrected by its own past error, no disturbance term
+    Classic = 3,    ///< eq. (5) without disturbance
+    None = 4,       ///< no prediction: u = -K (x(k) - x_d(k)) - M_d; diverges at h = 30
+};
+
+constexpr bool is_valid_mode(int m) { return m >= 0 && m <= 4; }
+
+/// Does the mode correct the prediction with its own past error (eq. (29))?
+constexpr bool uses_prediction_correction(Mode m) { return m == Mode::Proposed || m == Mode::Corrected; }
+
+constexpr const char *mode_name(Mode m) {
+    switch (m) {
+        case Mode::Proposed: return "proposed";
+        case Mode::DobHold: return "dob-hold";
+        case Mode::Corrected: return "corrected";
+        case Mode::Classic: return "classic";
+        case Mode::None: return "none";
+    }
+    return "unknown";
+}
+
+}  // namespace dpc

@@ -1,0 +1,218 @@
+// The C API over the single-precision core: conversions between row-major float arrays
+// and the core's fixed-size matrices, pointer checks, and the opaque storage of dpc_t.
+#include "dpc/dpc.h"
+
+#include <cmath>
+#include <cstdint>
+#include <new>
+
+#include "dpc/controller.hpp"
+#include "dpc/discretize.hpp"
+#include "dpc/heli_model.hpp"
+#include "dpc/paper_config.hpp"
+
+namespace {
+
+using Ctl = dpc::Controller<float, DPC_NX, DPC_NU, DPC_MAX_DELAY, DPC_MAX_ORDER>;
+using D = Ctl::D;
+using RowMajorXX = Eigen::Matrix<float, DPC_NX, DPC_NX, Eigen::RowMajor>;
+using RowMajorXU = Eigen::Matrix<float, DPC_NX, DPC_NU, Eigen::RowMajor>;
+using RowMajorUX = Eigen::Matrix<float, DPC_NU, DPC_NX, Eigen::RowMajor>;
+
+// A word that fresh or foreign storage is unlikely to hold; set only by a successful init.
+constexpr std::uint32_t kInitializedMagic = 0x44504331u;  // "DPC1"
+
+struct Storage {
+    std::uint32_t magic;
+    Ctl controller;
+};
+
+static_assert(sizeof(Storage) <= sizeof(dpc_t), "DPC_STORAGE_BYTES is too small for the controller");
+static_assert(sizeof(dpc_t) - sizeof(Storage) <= 256, "DPC_STORAGE_BYTES wastes more than 256 bytes");
+static_assert(alignof(Storage) <= alignof(dpc_t), "dpc_t is under-aligned for the controller");
+static_assert(DPC_MAX_DELAY >= 1 && DPC_MAX_DELAY <= 65535, "DPC_MAX_DELAY must fit delay_steps (uint16_t)");
+
+static_assert(static_cast<int>(dpc::Status::StepOverflow) == DPC_ERR_STEP_OVERFLOW, "status tables disagree");
+static_assert(static_cast<int>(dpc::Status::NullPointer) == DPC_ERR_NULL_POINTER, "status tables disagree");
+static_assert(static_cast<int>(dpc::Status::PrecomputeOverflow) == DPC_ERR_PRECOMPUTE_OVERFLOW, "status tables disagree");
+static_assert(static_cast<int>(dpc::Mode::None) == DPC_MODE_NONE, "mode tables disagree");
+
+Storage *storage_of(dpc_t *self) { return reinterpret_cast<Storage *>(self->opaque); }
+const Storage *storage_of(const dpc_t *self) { return reinterpret_cast<const Storage *>(self->opaque); }
+
+/// The running controller, or nullptr for NULL / never-initialized storage.
+const Ctl *controller_of(const dpc_t *self) {
+    if (self == nullptr) return nullptr;
+    const Storage *s = storage_of(self);
+    return s->magic == kInitializedMagic ? &s->controller : nullptr;
+}
+Ctl *controller_of(dpc_t *self) { return const_cast<Ctl *>(controller_of(static_cast<const dpc_t *>(self))); }
+
+dpc_status_t to_c(dpc::Status s) { return static_cast<dpc_status_t>(static_cast<int>(s)); }
+
+/// Any fixed-size matrix or vector into a row-major float array.
+template <typename Derived>
+void store_row_major(const Eigen::MatrixBase<Derived> &m, float *out) {
+    for (Eigen::Index i = 0; i < m.rows(); ++i)
+        for (Eigen::Index j = 0; j < m.cols(); ++j) out[i * m.cols() + j] = m(i, j);
+}
+
+Ctl::Params params_from(const dpc_config_t &cfg) {
+    Ctl::Params p;
+    p.sample_period_s = cfg.T;
+    p.delay_steps = cfg.delay_steps;
+    p.A = Eigen::Map<const RowMajorXX>(cfg.A);
+    p.B = Eigen::Map<const RowMajorXU>(cfg.B);
+    p.K = Eigen::Map<const RowMajorUX>(cfg.K);
+    p.L = Eigen::Map<const RowMajorUX>(cfg.L);
+    p.trim_input = Eigen::Map<const D::VecU>(cfg.Md);
+    p.predictor_order = cfg.predictor_order;
+    p.omega0_rad_s = cfg.omega0;
+    // An out-of-range enum value is carried as its integer and rejected by the checks.
+    p.mode = static_cast<dpc::Mode>(static_cast<int>(cfg.mode));
+    p.u_min = Eigen::Map<const D::VecU>(cfg.u_min);
+    p.u_max = Eigen::Map<const D::VecU>(cfg.u_max);
+    return p;
+}
+
+dpc::HeliParams<float> heli_from(const dpc_heli_params_t &h) {
+    return dpc::HeliParams<float>{h.Ixx, h.Iyy,  h.Izz,      h.Ixz,  h.K_beta,  h.I_beta,  h.gamma_beta,
+                                  h.S_beta, h.h_R, h.l_T, h.n_blades, h.mass, h.gravity, h.C_mr};
+}
+
+}  // namespace
+
+extern "C" {
+
+const char *dpc_status_str(dpc_status_t status) {
+    return dpc::status_string(static_cast<dpc::Status>(static_cast<int>(status)));
+}
+
+const char *dpc_mode_str(dpc_mode_t mode) { return dpc::mode_name(static_cast<dpc::Mode>(static_cast<int>(mode))); }
+
+void dpc_heli_params_paper(dpc_heli_params_t *params) {
+    if (params == nullptr) return;
+    const dpc::HeliParams<float> p = dpc::paper_heli_params<float>();
+    *params = dpc_heli_params_t{p.Ixx, p.Iyy,  p.Izz,      p.Ixz,  p.K_beta,  p.I_beta,  p.gamma_beta,
+                                p.S_beta, p.h_R, p.l_T, p.n_blades, p.mass, p.gravity, p.C_mr};
+}
+
+dpc_status_t dpc_heli_model(const dpc_heli_params_t *params, float T, int zoh, float A[36], float B[18],
+                            float Md[3]) {
+    if (params == nullptr || A == nullptr || B == nullptr || Md == nullptr) return DPC_ERR_NULL_POINTER;
+    if (!std::isfinite(T) || !(T > 0.0f)) return DPC_ERR_SAMPLE_PERIOD;
+    const dpc::HeliParams<float> p = heli_from(*params);
+    const dpc::Status valid = dpc::validate_heli_params(p);
+    if (!dpc::ok(valid)) return to_c(valid);
+    D::MatXX A_c, A_d;
+    D::MatXU B_c, B_d;
+    dpc::continuous_heli_model(p, A_c, B_c);
+    const dpc::Status s = dpc::discretize<float, DPC_NX, DPC_NU>(
+        A_c, B_c, T, zoh ? dpc::Discretization::ZeroOrderHold : dpc::Discretization::Euler, A_d, B_d);
+    if (!dpc::ok(s)) return to_c(s);
+    const D::VecU trim = dpc::trim_disturbance_input(p);
+    store_row_major(A_d, A);
+    store_row_major(B_d, B);
+    store_row_major(trim, Md);
+    return DPC_OK;
+}
+
+dpc_status_t dpc_delay_steps(float delay_s, float T, uint16_t *delay_steps) {
+    if (delay_steps == nullptr) return DPC_ERR_NULL_POINTER;
+    int h = 0;
+    const dpc::Status s = dpc::delay_steps_from_seconds(delay_s, T, h);
+    if (!dpc::ok(s)) return to_c(s);
+    if (h > 65535) return DPC_ERR_DELAY_RANGE;
+    *delay_steps = static_cast<uint16_t>(h);
+    return DPC_OK;
+}
+
+void dpc_config_paper(dpc_config_t *cfg) {
+    if (cfg == nullptr) return;
+    Ctl::Params p;
+    (void)dpc::paper_controller_params(dpc::paper_heli_params<float>(), dpc::Discretization::Euler, p);
+    dpc_config_t c{};
+    c.T = p.sample_period_s;
+    c.delay_steps = static_cast<uint16_t>(p.delay_steps);
+    store_row_major(p.A, c.A);
+    store_row_major(p.B, c.B);
+    store_row_major(p.K, c.K);
+    store_row_major(p.L, c.L);
+    store_row_major(p.trim_input, c.Md);
+    c.predictor_order = static_cast<uint8_t>(p.predictor_order);
+    c.omega0 = p.omega0_rad_s;
+    c.mode = static_cast<dpc_mode_t>(static_cast<int>(p.mode));
+    store_row_major(p.u_min, c.u_min);
+    store_row_major(p.u_max, c.u_max);
+    *cfg = c;
+}
+
+size_t dpc_storage_size(void) { return sizeof(Storage); }
+
+dpc_status_t dpc_init(dpc_t *self, const dpc_config_t *cfg) {
+    if (self == nullptr || cfg == nullptr) return DPC_ERR_NULL_POINTER;
+    const Ctl::Params p = params_from(*cfg);
+    if (Ctl *running = controller_of(self)) return to_c(running->init(p));  // unchanged on error
+    const dpc::Status s = dpc::check_params<DPC_MAX_DELAY, DPC_MAX_ORDER>(p);
+    if (!dpc::ok(s)) return to_c(s);  // fresh storage stays untouched
+    Storage *storage = storage_of(self);
+    Ctl *ctl = new (&storage->controller) Ctl();
+    const dpc::Status init = ctl->init(p);
+    if (!dpc::ok(init)) return to_c(init);  // unreachable: the same checks passed above
+    storage->magic = kInitializedMagic;
+    return DPC_OK;
+}
+
+void dpc_reset(dpc_t *self) {
+    if (Ctl *ctl = controller_of(self)) ctl->reset();
+}
+
+dpc_status_t dpc_step(dpc_t *self, const float x[6], const float x_ref[6], const float u_ff[3], float u_out[3]) {
+    if (self == nullptr) {
+        if (u_out != nullptr) u_out[0] = u_out[1] = u_out[2] = 0.0f;
+        return DPC_ERR_NULL_POINTER;
+    }
+    Ctl *ctl = controller_of(self);
+    if (ctl == nullptr) {
+        if (u_out != nullptr) u_out[0] = u_out[1] = u_out[2] = 0.0f;
+        return DPC_ERR_NOT_INITIALIZED;
+    }
+    if (u_out == nullptr) return DPC_ERR_NULL_POINTER;
+    if (x == nullptr || x_ref == nullptr) {
+        store_row_major(ctl->safe_command(), u_out);
+        return DPC_ERR_NULL_POINTER;
+    }
+    const D::VecX xk = Eigen::Map<const D::VecX>(x);
+    const D::VecX ref = Eigen::Map<const D::VecX>(x_ref);
+    D::VecU ff, u;
+    if (u_ff != nullptr) ff = Eigen::Map<const D::VecU>(u_ff);
+    const dpc::Status s = ctl->step(xk, ref, u_ff != nullptr ? &ff : nullptr, u);
+    store_row_major(u, u_out);
+    return to_c(s);
+}
+
+dpc_status_t dpc_telemetry(const dpc_t *self, dpc_telemetry_t *out) {
+    if (self == nullptr || out == nullptr) return DPC_ERR_NULL_POINTER;
+    const Ctl *ctl = controller_of(self);
+    if (ctl == nullptr) {
+        *out = dpc_telemetry_t{};
+        return DPC_ERR_NOT_INITIALIZED;
+    }
+    const Ctl::Telemetry &t = ctl->telemetry();
+    store_row_major(t.dhat, out->dhat);
+    store_row_major(t.dpred, out->dpred);
+    store_row_major(t.chi, out->chi);
+    store_row_major(t.xp, out->xp);
+    store_row_major(t.u, out->u);
+    out->steps = t.steps;
+    return DPC_OK;
+}
+
+dpc_status_t dpc_safe_command(const dpc_t *self, float u_out[3]) {
+    if (self == nullptr || u_out == nullptr) return DPC_ERR_NULL_POINTER;
+    const Ctl *ctl = controller_of(self);
+    store_row_major(ctl != nullptr ? ctl->safe_command() : D::VecU::Zero(), u_out);
+    return ctl != nullptr ? DPC_OK : DPC_ERR_NOT_INITIALIZED;
+}
+
+}  // extern "C"

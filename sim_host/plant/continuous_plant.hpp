@@ -1,0 +1,72 @@
+// The continuous plant, eq. (1): x' = A_c x + B_c [u(t - h_c) + M_d + d(t)], integrated
+// with classical RK4 at T/10 per sample. The commands are held over each sample (zero-order
+// hold) and delayed by exactly h_c = h T. A model-mismatch case for a controller designed
+// on the Euler model.
+#pragma once
+
+#include "dpc/dims.hpp"
+
+namespace dpc::sim {
+
+template <typename Scalar, int MaxDelay>
+class ContinuousPlant {
+public:
+    using D = HeliDims<Scalar>;
+    using VecX = typename D::VecX;
+    using VecU = typename D::VecU;
+    static constexpr int kSubsteps = 10;
+
+    bool configure(const typename D::MatXX &A_c, const typename D::MatXU &B_c, const VecU &trim_input,
+                   Scalar sample_period_s, int delay_steps, const VecX &x0) {
+        if (delay_steps < 1 || delay_steps > MaxDelay || !(sample_period_s > 0)) return false;
+        A_c_ = A_c;
+        B_c_ = B_c;
+        trim_ = trim_input;
+        T_ = sample_period_s;
+        h_ = delay_steps;
+        x_ = x0;
+        k_ = 0;
+        for (int i = 0; i < MaxDelay; ++i) pending_[i] = -trim_input;
+        return true;
+    }
+
+    const VecX &state() const { return x_; }
+    long sample() const { return k_; }
+    const VecU &delayed_input() const { return pending_[k_ % h_]; }
+
+    /// Apply u(k) and integrate over [kT, (k+1)T]; `disturbance.at_time(t)` gives d(t).
+    template <typename Disturbance>
+    void advance(const VecU &u_now, const Disturbance &disturbance) {
+        VecU &slot = pending_[k_ % h_];
+        const VecU held = slot + trim_;  // u(t - h_c) + M_d, constant over this sample
+        slot = u_now;
+        const Scalar dt = T_ / Scalar(kSubsteps);
+        const Scalar t0 = T_ * Scalar(k_);
+        for (int s = 0; s < kSubsteps; ++s) {
+            const Scalar t = t0 + dt * Scalar(s);
+            const VecU d0 = disturbance.at_time(t);
+            const VecU dm = disturbance.at_time(t + dt / Scalar(2));
+            const VecU d1 = disturbance.at_time(t + dt);
+            const VecX k1 = rate(x_, held + d0);
+            const VecX k2 = rate(x_ + (dt / Scalar(2)) * k1, held + dm);
+            const VecX k3 = rate(x_ + (dt / Scalar(2)) * k2, held + dm);
+            const VecX k4 = rate(x_ + dt * k3, held + d1);
+            x_ += (dt / Scalar(6)) * (k1 + Scalar(2) * k2 + Scalar(2) * k3 + k4);
+        }
+        ++k_;
+    }
+
+private:
+    VecX rate(const VecX &x, const VecU &input) const { return A_c_ * x + B_c_ * input; }
+
+    typename D::MatXX A_c_;
+    typename D::MatXU B_c_;
+    VecU trim_;
+    VecU pending_[MaxDelay];
+    VecX x_;
+    Scalar T_ = Scalar(0);
+    int h_ = 1;
+    long k_ = 0;
+};
+
+}  // namespace dpc::sim

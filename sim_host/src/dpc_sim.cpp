@@ -1,0 +1,94 @@
+// dpc_sim: the paper's Sec. IV study on the host (see --help).
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cli.hpp"
+#include "report.hpp"
+#include "simulation.hpp"
+
+namespace fs = std::filesystem;
+using namespace dpc::sim;
+
+namespace {
+
+constexpr int kExitWriteFailed = 1;
+constexpr int kExitUsage = 2;
+
+void print_line(const SimResult &r, const RunMetrics &m) {
+    std::printf("%-10s %-6s rms [deg] phi %.4g theta %.4g psi %.4g | last 60%% %.4g %.4g %.4g%s\n",
+                dpc::mode_name(r.options.mode), precision_name(r.options.precision), m.whole.rms_deg[0],
+                m.whole.rms_deg[1], m.whole.rms_deg[2], m.last.rms_deg[0], m.last.rms_deg[1], m.last.rms_deg[2],
+                m.diverged ? "  (diverges)" : "");
+}
+
+/// Runs one controller into dir. Returns the exit status (0 ok).
+int run_one(const SimOptions &o, const fs::path &dir, RunMetrics &metrics) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) {
+        std::fprintf(stderr, "dpc_sim: error: cannot create %s: %s\n", dir.c_str(), ec.message().c_str());
+        return kExitWriteFailed;
+    }
+    const SimResult r = run_simulation(o);
+    if (!dpc::ok(r.init_status)) {
+        std::fprintf(stderr, "dpc_sim: error: configuration rejected: %s\n", dpc::status_string(r.init_status));
+        return kExitUsage;
+    }
+    metrics = compute_metrics(r);
+    const std::string csv = (dir / "trajectory.csv").string(), json = (dir / "summary.json").string();
+    if (!write_trajectory_csv(r, csv) || !write_summary_json(r, metrics, json)) {
+        std::fprintf(stderr, "dpc_sim: error: cannot write %s or %s\n", csv.c_str(), json.c_str());
+        return kExitWriteFailed;
+    }
+    print_line(r, metrics);
+    return 0;
+}
+
+int plot(const fs::path &dir) {
+    const char *python = std::getenv("DPC_PYTHON");
+    const std::string cmd = std::string("\"") + (python != nullptr ? python : DPC_PYTHON) + "\" \"" +
+                            DPC_PLOT_SCRIPT + "\" \"" + dir.string() + "\"";
+    if (std::system(cmd.c_str()) != 0) {
+        std::fprintf(stderr, "dpc_sim: error: plotting failed (%s); python3-matplotlib installed?\n", cmd.c_str());
+        return kExitWriteFailed;
+    }
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+    CliOptions cli;
+    const std::string error = parse_cli(std::vector<std::string>(argv + 1, argv + argc), cli);
+    if (!error.empty()) {
+        std::fprintf(stderr, "dpc_sim: error: %s\n", error.c_str());
+        return kExitUsage;
+    }
+    if (cli.help) {
+        std::fputs(kUsage, stdout);
+        return 0;
+    }
+    const fs::path out = cli.out_dir;
+    if (!cli.compare) {
+        RunMetrics m;
+        return run_one(cli.sim, out, m);
+    }
+    std::vector<ComparisonEntry> entries;
+    for (dpc::Mode mode : {dpc::Mode::Proposed, dpc::Mode::DobHold, dpc::Mode::Corrected, dpc::Mode::Classic,
+                           dpc::Mode::None}) {
+        SimOptions o = cli.sim;
+        o.mode = mode;
+        ComparisonEntry e{dpc::mode_name(mode), {}};
+        if (const int rc = run_one(o, out / e.controller, e.metrics)) return rc;
+        entries.push_back(e);
+    }
+    if (!write_comparison(entries, (out / "comparison.md").string(), (out / "comparison.csv").string())) {
+        std::fprintf(stderr, "dpc_sim: error: cannot write the comparison table in %s\n", out.c_str());
+        return kExitWriteFailed;
+    }
+    std::printf("wrote %s\n", (out / "comparison.md").c_str());
+    return cli.plots ? plot(out) : 0;
+}

@@ -1,1 +1,28 @@
+find_package(doctest REQUIRED)
 
+# Unit and integration tests of the core, the C API and the host tools.
+add_executable(dpc_tests
+  test_main.cpp
+  test_heli_model.cpp
+  test_ring_buffer.cpp
+  test_disturbance_observer.cpp
+  test_disturbance_predictor.cpp
+  test_controller_step.cpp
+  test_golden.cpp
+  test_c_api.cpp
+  test_sim.cpp)
+target_include_directories(dpc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dpc_tests PRIVATE dpc::dpc dpc::core dpc_simlib doctest::doctest)
+dpc_set_warnings(dpc_tests)
+add_test(NAME unit COMMAND dpc_tests)
+
+# The heap ban, as its own executable: the Eigen check macros must match in every unit,
+# so the C API source is compiled in here with them.
+add_executable(dpc_no_malloc_tests test_no_malloc.cpp ${PROJECT_SOURCE_DIR}/core/src/dpc.cpp)
+target_include_directories(dpc_no_malloc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(dpc_no_malloc_tests PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/no_malloc_guard.hpp)
+target_link_libraries(dpc_no_malloc_tests PRIVATE dpc::core dpc::plant doctest::doctest)
+add_test(NAME no_malloc COMMAND dpc_no_malloc_tests)
+
+# The command line contract of dpc_sim.
+include(${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.cmake)

@@ -18,10 +18,11 @@ constexpr int kExitWriteFailed = 1;
 constexpr int kExitUsage = 2;
 
 void print_line(const SimResult &r, const RunMetrics &m) {
-    std::printf("%-10s %-6s rms [deg] phi %.4g theta %.4g psi %.4g | last 60%% %.4g %.4g %.4g%s\n",
-                dpc::mode_name(r.options.mode), precision_name(r.options.precision), m.whole.rms_deg[0],
-                m.whole.rms_deg[1], m.whole.rms_deg[2], m.last.rms_deg[0], m.last.rms_deg[1], m.last.rms_deg[2],
-                m.diverged ? "  (diverges)" : "");
+    std::printf("%-10s %-6s rms [deg] phi %.4g theta %.4g psi %.4g", dpc::mode_name(r.options.mode),
+                precision_name(r.options.precision), m.whole.rms_deg[0], m.whole.rms_deg[1], m.whole.rms_deg[2]);
+    if (m.last.samples > 0)
+        std::printf(" | last 60%% %.4g %.4g %.4g", m.last.rms_deg[0], m.last.rms_deg[1], m.last.rms_deg[2]);
+    std::printf("%s\n", m.diverged ? "  (diverges)" : "");
 }
 
 /// Runs one controller into dir. Returns the exit status (0 ok).
@@ -39,8 +40,9 @@ int run_one(const SimOptions &o, const fs::path &dir, RunMetrics &metrics) {
     }
     metrics = compute_metrics(r);
     const std::string csv = (dir / "trajectory.csv").string(), json = (dir / "summary.json").string();
-    if (!write_trajectory_csv(r, csv) || !write_summary_json(r, metrics, json)) {
-        std::fprintf(stderr, "dpc_sim: error: cannot write %s or %s\n", csv.c_str(), json.c_str());
+    const std::string prediction = (dir / "prediction.csv").string();
+    if (!write_trajectory_csv(r, csv) || !write_summary_json(r, metrics, json) || !write_prediction_csv(r, prediction)) {
+        std::fprintf(stderr, "dpc_sim: error: cannot write the results in %s\n", dir.c_str());
         return kExitWriteFailed;
     }
     print_line(r, metrics);

@@ -54,6 +54,7 @@ std::string json_array(const std::array<double, 3> &v) {
 }
 
 std::string json_metrics(const TrackingMetrics &m) {
+    if (m.samples == 0) return "{\"samples\": 0, \"rms_deg\": null, \"max_deg\": null}";
     return "{\"samples\": " + std::to_string(m.samples) + ", \"rms_deg\": " + json_array(m.rms_deg) +
            ", \"max_deg\": " + json_array(m.max_deg) + "}";
 }
@@ -69,6 +70,21 @@ std::string fixed(double v) {
 
 const char *const kTrajectoryHeader =
     "k,t,phi,theta,psi,p,q,r,phi_d,theta_d,psi_d,p_d,q_d,r_d,u1,u2,u3,d1,d2,d3,dhat1,dhat2,dhat3,dpred1,dpred2,dpred3";
+
+const char *const kPredictionHeader = "k,t,chi1,chi2,chi3,chi4,chi5,chi6,xp1,xp2,xp3,xp4,xp5,xp6";
+
+bool write_prediction_csv(const SimResult &r, const std::string &path) {
+    File out(path);
+    if (out.get() == nullptr) return false;
+    std::fprintf(out.get(), "%s\n", kPredictionHeader);
+    for (const Sample &s : r.samples) {
+        std::fprintf(out.get(), "%ld,%.17g", s.k, s.t_s);
+        print_row(out.get(), s.chi.data(), 6);
+        print_row(out.get(), s.xp.data(), 6);
+        std::fputc('\n', out.get());
+    }
+    return out.close();
+}
 
 std::string json_number(double v) {
     if (!std::isfinite(v)) return "null";
@@ -173,10 +189,12 @@ bool write_comparison(const std::vector<ComparisonEntry> &entries, const std::st
         std::fprintf(md.get(), "| %s%s |", e.controller.c_str(), m.diverged ? " (diverges)" : "");
         for (double v : m.whole.rms_deg) std::fprintf(md.get(), " %s |", fixed(v).c_str());
         for (double v : m.whole.max_deg) std::fprintf(md.get(), " %s |", fixed(v).c_str());
-        for (double v : m.last.rms_deg) std::fprintf(md.get(), " %s |", fixed(v).c_str());
+        for (double v : m.last.rms_deg) std::fprintf(md.get(), " %s |", m.last.samples > 0 ? fixed(v).c_str() : "n/a");
         std::fputc('\n', md.get());
     }
-    std::fprintf(md.get(), "\nTracking error x(k) - x_d(k) in degrees over the run; last 60%% = k >= 0.4 N.\n");
+    std::fprintf(md.get(),
+                 "\nTracking error x(k) - x_d(k) in degrees over the run; last 60%% = k >= 0.4 N; n/a: the run "
+                 "stopped before.\n");
     return md.close() && csv.close();
 }
 

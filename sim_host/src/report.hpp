@@ -28,6 +28,10 @@ RunMetrics compute_metrics(const SimResult &r);
 extern const char *const kTrajectoryHeader;
 
 bool write_trajectory_csv(const SimResult &r, const std::string &path);
+
+/// prediction.csv: k,t,chi1..chi6,xp1..xp6, the controller's two predictions of x(k+h).
+extern const char *const kPredictionHeader;
+bool write_prediction_csv(const SimResult &r, const std::string &path);
 bool write_summary_json(const SimResult &r, const RunMetrics &m, const std::string &path);
 
 struct ComparisonEntry {

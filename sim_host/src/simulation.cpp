@@ -24,6 +24,7 @@ using ParamsD = ControllerParams<double, 6, 3>;
 
 struct Telemetry {
     D::VecU dhat, dpred;
+    D::VecX chi, xp;
 };
 
 /// The controller under test, behind one interface for both precisions.
@@ -42,7 +43,10 @@ public:
     Status step(const D::VecX &x, const D::VecX &x_ref, const D::VecU *u_ff, D::VecU &u) override {
         return ctl_.step(x, x_ref, u_ff, u);
     }
-    Telemetry telemetry() const override { return {ctl_.telemetry().dhat, ctl_.telemetry().dpred}; }
+    Telemetry telemetry() const override {
+        const auto &t = ctl_.telemetry();
+        return {t.dhat, t.dpred, t.chi, t.xp};
+    }
 
 private:
     Controller<double, 6, 3, DPC_MAX_DELAY, DPC_MAX_ORDER> ctl_;
@@ -86,6 +90,10 @@ public:
         for (int i = 0; i < 3; ++i) {
             out.dhat(i) = static_cast<double>(t.dhat[i]);
             out.dpred(i) = static_cast<double>(t.dpred[i]);
+        }
+        for (int i = 0; i < 6; ++i) {
+            out.chi(i) = static_cast<double>(t.chi[i]);
+            out.xp(i) = static_cast<double>(t.xp[i]);
         }
         return out;
     }
@@ -206,6 +214,8 @@ SimResult run_simulation(const SimOptions &o) {
         copy_to(row.d, plant->disturbance(k));
         copy_to(row.dhat, t.dhat);
         copy_to(row.dpred, t.dpred);
+        copy_to(row.chi, t.chi);
+        copy_to(row.xp, t.xp);
         r.samples.push_back(row);
         plant->advance(u);
         if (!all_finite(plant->state())) {

@@ -33,12 +33,14 @@ struct SimOptions {
     Discretization discretization = Discretization::Euler;
 };
 
-/// Row k: x(k), x_d(k), u(k) (computed at k, trim included), d(k), dhat(k), Dhat(k).
+/// Row k: x(k), x_d(k), u(k) (computed at k, trim included), d(k), dhat(k), Dhat(k),
+/// and the controller's chi(k) and xp(k) (both predictions of x(k+h)).
 struct Sample {
     long k;
     double t_s;
     std::array<double, 6> x, x_d;
     std::array<double, 3> u, d, dhat, dpred;
+    std::array<double, 6> chi, xp;
 };
 
 struct SimResult {

@@ -153,7 +153,8 @@ public:
     /// clamped to the input limits. (A never-initialized controller returns zeros.)
     VecU safe_command() const {
         const Constants &c = constants_;
-        return c.initialized ? VecU((-c.trim).cwiseMax(c.u_min).cwiseMin(c.u_max)) : VecU::Zero();
+        // 0 - trim rather than -trim: zero entries come out as +0, not -0.
+        return c.initialized ? VecU((VecU::Zero() - c.trim).cwiseMax(c.u_min).cwiseMin(c.u_max)) : VecU::Zero();
     }
 
     const Telemetry &telemetry() const { return state_.last; }

@@ -59,11 +59,14 @@ public:
     void update(const State &xihat, const VecU &xi, VecU &prediction, State &xihat_next) const {
         const VecU innovation = xi - xihat.col(0);
         State delta;  // xihat(k+1) - xihat(k)
+        prediction = xi;
         for (int j = 0; j < kTerms; ++j) {
             delta.col(j) = gain_T_(j) * innovation;
             if (j + 1 < kTerms) delta.col(j) += T_ * xihat.col(j + 1);
+            // Summed in order j = 0, 1, ... (not as an Eigen product, whose reduction tree
+            // depends on the length), so padded terms add exact zeros at the end.
+            prediction += horizon_(j) * delta.col(j);
         }
-        prediction = xi + delta * horizon_;
         xihat_next = xihat + delta;
     }
 

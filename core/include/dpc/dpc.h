@@ -129,8 +129,10 @@ dpc_status_t dpc_heli_model(const dpc_heli_params_t *params, float T, int zoh, f
  *  not finite, or h > 65535), DPC_ERR_DELAY_NOT_WHOLE; on error *delay_steps is not written. */
 dpc_status_t dpc_delay_steps(float delay_s, float T, uint16_t *delay_steps);
 
-/** Bytes of opaque storage for one controller at the built capacity (see dpc_storage_size). */
-#define DPC_STORAGE_BYTES (120u * DPC_MAX_DELAY + 20u * (DPC_MAX_ORDER + 1u) + 800u)
+/** Bytes of opaque storage for one controller at the built capacity, a multiple of 16:
+ *  120 B per delay sample (the A^i B table and three histories) plus the fixed part.
+ *  The library checks at compile time that the controller fits with < 256 B to spare. */
+#define DPC_STORAGE_BYTES ((120u * DPC_MAX_DELAY + 20u * (DPC_MAX_ORDER + 1u) + 800u + 15u) / 16u * 16u)
 
 #if defined(__GNUC__) || defined(__clang__)
 #define DPC_STORAGE_ALIGN __attribute__((aligned(16)))

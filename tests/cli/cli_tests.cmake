@@ -1,0 +1,22 @@
+# dpc_sim as a user runs it: exit codes, one-line errors, and the files it writes.
+set(DPC_CLI_CHECK ${CMAKE_CURRENT_LIST_DIR}/run_and_check.cmake)
+set(DPC_CLI_OUT ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+
+function(dpc_cli_test name expected_rc)
+  add_test(NAME cli_${name}
+    COMMAND ${CMAKE_COMMAND} -DEXPECTED_RC=${expected_rc} -DOUT_DIR=${DPC_CLI_OUT}/${name}
+            "-DARGS=${ARGN}" -DEXE=$<TARGET_FILE:dpc_sim> -P ${DPC_CLI_CHECK})
+endfunction()
+
+dpc_cli_test(unknown_flag 2 --frobnicate --out @OUT@)
+dpc_cli_test(bad_controller 2 --controller pid --out @OUT@)
+dpc_cli_test(bad_steps 2 --steps -5 --out @OUT@)
+dpc_cli_test(missing_out 2 --steps 10)
+dpc_cli_test(order_rejected_by_controller 2 --order 9 --out @OUT@)
+dpc_cli_test(help 0 --help)
+dpc_cli_test(single_run 0 --steps 200 --out @OUT@)
+dpc_cli_test(double_continuous_feedforward 0 --steps 200 --precision double --plant continuous --feedforward --out @OUT@)
+dpc_cli_test(compare_without_plots 0 --compare --steps 300 --no-plots --out @OUT@)
+set_tests_properties(cli_single_run PROPERTIES ENVIRONMENT "EXPECT_FILES=trajectory.csv;summary.json")
+set_tests_properties(cli_compare_without_plots PROPERTIES
+  ENVIRONMENT "EXPECT_FILES=comparison.md;comparison.csv;proposed/trajectory.csv;none/summary.json")

@@ -1,0 +1,21 @@
+# Runs EXE with ARGS (@OUT@ replaced by OUT_DIR), then checks the exit status against
+# EXPECTED_RC, that a failure printed exactly one line on stderr, and that the files
+# named in the environment variable EXPECT_FILES exist under OUT_DIR.
+string(REPLACE "@OUT@" "${OUT_DIR}" args "${ARGS}")
+file(REMOVE_RECURSE "${OUT_DIR}")
+execute_process(COMMAND "${EXE}" ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL EXPECTED_RC)
+  message(FATAL_ERROR "exit status ${rc}, expected ${EXPECTED_RC}\nstdout: ${out}\nstderr: ${err}")
+endif()
+if(NOT EXPECTED_RC EQUAL 0)
+  string(STRIP "${err}" err_stripped)
+  string(FIND "${err_stripped}" "\n" newline)
+  if(err_stripped STREQUAL "" OR NOT newline EQUAL -1)
+    message(FATAL_ERROR "expected a one-line error on stderr, got: '${err}'")
+  endif()
+endif()
+foreach(f IN LISTS ENV{EXPECT_FILES})
+  if(NOT EXISTS "${OUT_DIR}/${f}")
+    message(FATAL_ERROR "missing output ${OUT_DIR}/${f}")
+  endif()
+endforeach()

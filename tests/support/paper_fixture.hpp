@@ -1,0 +1,44 @@
+// Shared test fixtures: the paper's model in double, built once per call, and small
+// helpers. The model itself is checked against MODEL.md's numbers in test_heli_model.cpp,
+// so the other tests may build on it.
+#pragma once
+
+#include <cmath>
+
+#include "dpc/controller.hpp"
+#include "dpc/dpc.h"
+#include "dpc/paper_config.hpp"
+
+namespace dpc::test {
+
+using D = HeliDims<double>;
+using VecX = D::VecX;
+using VecU = D::VecU;
+using MatXX = D::MatXX;
+using MatXU = D::MatXU;
+using ParamsD = ControllerParams<double, 6, 3>;
+
+template <int Capacity = DPC_MAX_DELAY, int MaxOrder = DPC_MAX_ORDER>
+using ControllerD = Controller<double, 6, 3, Capacity, MaxOrder>;
+
+inline ParamsD paper_params(Mode mode = Mode::Proposed, double counter_torque_N_m = 3.8) {
+    HeliParams<double> heli = paper_heli_params<double>();
+    heli.C_mr = counter_torque_N_m;
+    ParamsD p;
+    paper_controller_params(heli, Discretization::Euler, p);
+    p.mode = mode;
+    return p;
+}
+
+/// Largest absolute difference of two fixed-size objects.
+template <typename A, typename B>
+double max_abs_diff(const A &a, const B &b) {
+    return (a - b).cwiseAbs().maxCoeff();
+}
+
+/// A deterministic, non-trivial sequence in [-1, 1] (no <random>: identical everywhere).
+inline double wobble(long k, int channel) {
+    return std::sin(0.37 * static_cast<double>(k) + 1.3 * channel) * std::cos(0.011 * static_cast<double>(k * (channel + 1)));
+}
+
+}  // namespace dpc::test

@@ -1,0 +1,140 @@
+// Runtime proof that init and step never touch the heap, in the build type CI ships
+// (Release, NDEBUG): Eigen's allocation hook is armed with EIGEN_RUNTIME_NO_MALLOC, and
+// its eigen_assert is redefined to throw, since under NDEBUG the stock one is a no-op.
+// Independently of Eigen, malloc and operator new are counted for the whole process.
+// This file is its own executable: the macros must be the same in every unit that
+// instantiates Eigen, including the C API source compiled in here.
+#include <cstdlib>
+#include <new>
+#include <stdexcept>
+
+#include "no_malloc_guard.hpp"  // must come before any Eigen header
+
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include <doctest/doctest.h>
+
+#include "dpc/controller.hpp"
+#include "dpc/dpc.h"
+#include "dpc/paper_config.hpp"
+#include "discrete_plant.hpp"
+#include "paper_scenario.hpp"
+
+namespace {
+
+long g_allocations = 0;
+
+}  // namespace
+
+void *operator new(std::size_t n) {
+    ++g_allocations;
+    if (void *p = std::malloc(n)) return p;
+    throw std::bad_alloc();
+}
+void operator delete(void *p) noexcept { std::free(p); }
+void operator delete(void *p, std::size_t) noexcept { std::free(p); }
+
+extern "C" void *__libc_malloc(std::size_t);
+extern "C" void *malloc(std::size_t n) noexcept {
+    ++g_allocations;
+    return __libc_malloc(n);
+}
+
+namespace {
+
+struct HeapBan {
+    long before = g_allocations;
+    HeapBan() { Eigen::internal::set_is_malloc_allowed(false); }
+    ~HeapBan() { Eigen::internal::set_is_malloc_allowed(true); }
+    long allocations() const { return g_allocations - before; }
+};
+
+}  // namespace
+
+TEST_CASE("the guard works: a dynamic-size Eigen product under the ban throws, and malloc is counted") {
+    Eigen::MatrixXd m = Eigen::MatrixXd::Ones(4, 4);
+    bool threw = false;
+    {
+        HeapBan ban;
+        try {
+            (void)Eigen::MatrixXd(m * m);
+        } catch (const EigenCheckFailed &) {
+            threw = true;
+        }
+    }
+    CHECK(threw);
+    long counted = -1;
+    {
+        HeapBan ban;
+        void *p = std::malloc(16);
+        counted = ban.allocations();
+        std::free(p);
+    }
+    CHECK(counted == 1);
+}
+
+// No doctest assertion runs inside a ban: statuses are collected and checked afterwards.
+TEST_CASE("C API init and 2000 steps in every mode perform no allocation") {
+    static dpc_t ctl;
+    dpc_config_t cfg;
+    dpc_config_paper(&cfg);
+    using Plant = dpc::sim::DiscretePlant<double, 64>;
+    dpc::ControllerParams<double, 6, 3> p;
+    REQUIRE(dpc::paper_controller_params(dpc::paper_heli_params<double>(), dpc::Discretization::Euler, p) ==
+            dpc::Status::Ok);
+    const dpc::sim::PaperReference<double> reference{0.01};
+    const dpc::sim::PaperDisturbance<double> disturbance{0.01};
+    for (int mode = 0; mode <= 4; ++mode) {
+        CAPTURE(mode);
+        cfg.mode = static_cast<dpc_mode_t>(mode);
+        Plant plant;
+        REQUIRE(plant.configure(p.A, p.B, p.trim_input, 30, Plant::VecX::Zero()));
+        bool all_ok = true;
+        long allocations = -1;
+        {
+            HeapBan ban;
+            all_ok &= dpc_init(&ctl, &cfg) == DPC_OK;
+            float x[6], ref[6], ff[3] = {0}, u[3];
+            for (long k = 0; k < 2000; ++k) {
+                const Plant::VecX xd = reference.at_sample(k + (mode == DPC_MODE_NONE ? 0 : 30));
+                for (int i = 0; i < 6; ++i) {
+                    x[i] = static_cast<float>(plant.state()(i));
+                    ref[i] = static_cast<float>(xd(i));
+                }
+                all_ok &= dpc_step(&ctl, x, ref, (k % 2) ? ff : nullptr, u) == DPC_OK;
+                plant.advance(Plant::VecU(u[0], u[1], u[2]), disturbance);
+            }
+            dpc_telemetry_t t;
+            all_ok &= dpc_telemetry(&ctl, &t) == DPC_OK;
+            dpc_reset(&ctl);
+            float A[36], B[18], Md[3];
+            dpc_heli_params_t heli;
+            dpc_heli_params_paper(&heli);
+            all_ok &= dpc_heli_model(&heli, 0.01f, 1, A, B, Md) == DPC_OK;  // ZOH: matrix exponential
+            allocations = ban.allocations();
+        }
+        CHECK(all_ok);
+        CHECK(allocations == 0);
+    }
+}
+
+TEST_CASE("the double-precision C++ core at capacity 250 and order 4 performs no allocation") {
+    using Ctl = dpc::Controller<double, 6, 3, 250, 4>;
+    static Ctl ctl;
+    dpc::ControllerParams<double, 6, 3> p;
+    REQUIRE(dpc::paper_controller_params(dpc::paper_heli_params<double>(), dpc::Discretization::ZeroOrderHold, p) ==
+            dpc::Status::Ok);
+    p.delay_steps = 250;
+    p.predictor_order = 4;
+    bool all_ok = true;
+    long allocations = -1;
+    {
+        HeapBan ban;
+        all_ok &= ctl.init(p) == dpc::Status::Ok;
+        const Ctl::VecX x = Ctl::VecX::Constant(0.01), ref = Ctl::VecX::Zero();
+        Ctl::VecU u;
+        for (int k = 0; k < 600; ++k) all_ok &= ctl.step(x, ref, nullptr, u) == dpc::Status::Ok;
+        allocations = ban.allocations();
+    }
+    CHECK(all_ok);
+    CHECK(allocations == 0);
+}

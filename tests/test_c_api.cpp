@@ -9,6 +9,7 @@
 #include <set>
 #include <string>
 
+#include "c_api_from_c.h"
 #include "dpc/dpc.h"
 
 namespace {
@@ -52,16 +53,18 @@ dpc_status_t init_with(void (*edit)(dpc_config_t &)) {
 TEST_CASE("every status has its own sentence and unknown codes are named as such") {
     std::set<std::string> sentences;
     for (int code = 0; code >= -18; --code) {
-        const char *s = dpc_status_str(static_cast<dpc_status_t>(code));
+        const char *s = status_str_from_int(code);
         REQUIRE(s != nullptr);
         CHECK(std::string(s) != "unknown status code");
         sentences.insert(s);
     }
     CHECK(sentences.size() == 19);
-    CHECK(std::string(dpc_status_str(static_cast<dpc_status_t>(-19))) == "unknown status code");
-    CHECK(std::string(dpc_status_str(static_cast<dpc_status_t>(5))) == "unknown status code");
+    CHECK(std::string(status_str_from_int(-19)) == "unknown status code");
+    CHECK(std::string(status_str_from_int(5)) == "unknown status code");
+    CHECK(std::string(status_str_from_int(-100000)) == "unknown status code");
     CHECK(std::string(dpc_mode_str(DPC_MODE_DOB_HOLD)) == "dob-hold");
-    CHECK(std::string(dpc_mode_str(static_cast<dpc_mode_t>(9))) == "unknown");
+    CHECK(std::string(mode_str_from_int(9)) == "unknown");
+    CHECK(std::string(mode_str_from_int(-1)) == "unknown");
 }
 
 TEST_CASE("dpc_config_paper is MODEL.md section 5") {
@@ -97,8 +100,10 @@ TEST_CASE("dpc_init rejects each invalid configuration with its own status") {
     CHECK(init_with([](dpc_config_t &c) { c.delay_steps = 0; }) == DPC_ERR_DELAY_RANGE);
     CHECK(init_with([](dpc_config_t &c) { c.delay_steps = DPC_MAX_DELAY + 1; }) == DPC_ERR_DELAY_RANGE);
     CHECK(init_with([](dpc_config_t &c) { c.delay_steps = DPC_MAX_DELAY; }) == DPC_OK);
-    CHECK(init_with([](dpc_config_t &c) { c.mode = static_cast<dpc_mode_t>(5); }) == DPC_ERR_MODE);
-    CHECK(init_with([](dpc_config_t &c) { c.mode = static_cast<dpc_mode_t>(-1); }) == DPC_ERR_MODE);
+    CHECK(init_paper_with_mode(5) == DPC_ERR_MODE);  // any int may reach the API from C
+    CHECK(init_paper_with_mode(-1) == DPC_ERR_MODE);
+    CHECK(init_paper_with_mode(1 << 30) == DPC_ERR_MODE);
+    CHECK(init_paper_with_mode(DPC_MODE_NONE) == DPC_OK);
     CHECK(init_with([](dpc_config_t &c) { c.predictor_order = DPC_MAX_ORDER + 1; }) == DPC_ERR_ORDER_RANGE);
     CHECK(init_with([](dpc_config_t &c) { c.predictor_order = DPC_MAX_ORDER; }) == DPC_OK);
     // r <= h - 2 binds only where the predictor runs.
@@ -298,6 +303,12 @@ TEST_CASE("dpc_delay_steps: whole multiples only") {
     CHECK(dpc_delay_steps(1000.0f, 0.01f, &h) == DPC_ERR_DELAY_RANGE);  // 100000 samples > uint16
     CHECK(h == 7);
     CHECK(dpc_delay_steps(0.3f, 0.01f, nullptr) == DPC_ERR_NULL_POINTER);
+}
+
+TEST_CASE("a C99 caller runs the paper configuration") {
+    float u[3] = {0, 0, 0};
+    CHECK(run_paper_steps_from_c(100, u) == DPC_OK);
+    CHECK(u[2] == doctest::Approx(-4.76).epsilon(0.05));
 }
 
 TEST_CASE("the controller object fits the documented storage") {

@@ -25,6 +25,12 @@ long g_allocations = 0;
 
 }  // namespace
 
+// Under AddressSanitizer the allocator belongs to the sanitizer: only Eigen's hook is used.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kCountingAllocations = false;
+#else
+constexpr bool kCountingAllocations = true;
+
 void *operator new(std::size_t n) {
     ++g_allocations;
     if (void *p = std::malloc(n)) return p;
@@ -38,6 +44,7 @@ extern "C" void *malloc(std::size_t n) noexcept {
     ++g_allocations;
     return __libc_malloc(n);
 }
+#endif
 
 namespace {
 
@@ -62,14 +69,16 @@ TEST_CASE("the guard works: a dynamic-size Eigen product under the ban throws, a
         }
     }
     CHECK(threw);
-    long counted = -1;
-    {
-        HeapBan ban;
-        void *p = std::malloc(16);
-        counted = ban.allocations();
-        std::free(p);
+    if (kCountingAllocations) {
+        long counted = -1;
+        {
+            HeapBan ban;
+            void *volatile p = std::malloc(16);
+            counted = ban.allocations();
+            std::free(p);
+        }
+        CHECK(counted == 1);
     }
-    CHECK(counted == 1);
 }
 
 // No doctest assertion runs inside a ban: statuses are collected and checked afterwards.

@@ -4,7 +4,9 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <new>
+#include <type_traits>
 
 #include "dpc/controller.hpp"
 #include "dpc/discretize.hpp"
@@ -50,6 +52,16 @@ Ctl *controller_of(dpc_t *self) { return const_cast<Ctl *>(controller_of(static_
 
 dpc_status_t to_c(dpc::Status s) { return static_cast<dpc_status_t>(static_cast<int>(s)); }
 
+/// The integer a C caller stored in an enum field or argument. Read through the object's
+/// bytes: any int may arrive from C, and loading an out-of-range value as a C++ enum is
+/// undefined behaviour.
+template <typename Enum>
+int raw_enum_value(const Enum &e) {
+    std::underlying_type_t<Enum> v;
+    std::memcpy(&v, &e, sizeof v);
+    return static_cast<int>(v);
+}
+
 /// Any fixed-size matrix or vector into a row-major float array.
 template <typename Derived>
 void store_row_major(const Eigen::MatrixBase<Derived> &m, float *out) {
@@ -68,8 +80,9 @@ Ctl::Params params_from(const dpc_config_t &cfg) {
     p.trim_input = Eigen::Map<const D::VecU>(cfg.Md);
     p.predictor_order = cfg.predictor_order;
     p.omega0_rad_s = cfg.omega0;
-    // An out-of-range enum value is carried as its integer and rejected by the checks.
-    p.mode = static_cast<dpc::Mode>(static_cast<int>(cfg.mode));
+    // An out-of-range mode is carried as its integer (dpc::Mode has an int underlying type)
+    // and rejected by the checks.
+    p.mode = static_cast<dpc::Mode>(raw_enum_value(cfg.mode));
     p.u_min = Eigen::Map<const D::VecU>(cfg.u_min);
     p.u_max = Eigen::Map<const D::VecU>(cfg.u_max);
     return p;
@@ -85,10 +98,10 @@ dpc::HeliParams<float> heli_from(const dpc_heli_params_t &h) {
 extern "C" {
 
 const char *dpc_status_str(dpc_status_t status) {
-    return dpc::status_string(static_cast<dpc::Status>(static_cast<int>(status)));
+    return dpc::status_string(static_cast<dpc::Status>(raw_enum_value(status)));
 }
 
-const char *dpc_mode_str(dpc_mode_t mode) { return dpc::mode_name(static_cast<dpc::Mode>(static_cast<int>(mode))); }
+const char *dpc_mode_str(dpc_mode_t mode) { return dpc::mode_name(static_cast<dpc::Mode>(raw_enum_value(mode))); }
 
 void dpc_heli_params_paper(dpc_heli_params_t *params) {
     if (params == nullptr) return;

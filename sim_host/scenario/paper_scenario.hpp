@@ -1,10 +1,12 @@
 // The paper's Sec. IV scenario (MODEL.md section 5): the attitude reference and the
-// disturbance. Plain math, templated on the scalar so the target image can run it too.
+// disturbance. Plain math, templated on the scalar so the target image can run it too
+// (in float it uses portable_trig.hpp, so host and target compute the same bits).
 #pragma once
 
 #include <cmath>
 
 #include "dpc/dims.hpp"
+#include "portable_trig.hpp"
 
 namespace dpc::sim {
 
@@ -21,8 +23,8 @@ struct PaperReference {
         const Scalar t = sample_period_s * Scalar(k);
         const Scalar w1 = pi * f_Hz, w2 = Scalar(2) * pi * f_Hz;  // [rad/s]
         typename HeliDims<Scalar>::VecX xd;
-        xd << Scalar(5) * deg * std::sin(w1 * t), Scalar(10) * deg * std::sin(w2 * t), Scalar(10) * deg,
-            Scalar(5) * deg * w1 * std::cos(w1 * t), Scalar(10) * deg * w2 * std::cos(w2 * t), Scalar(0);
+        xd << Scalar(5) * deg * scenario_sin(w1 * t), Scalar(10) * deg * scenario_sin(w2 * t), Scalar(10) * deg,
+            Scalar(5) * deg * w1 * scenario_cos(w1 * t), Scalar(10) * deg * w2 * scenario_cos(w2 * t), Scalar(0);
         return xd;
     }
 };
@@ -42,7 +44,7 @@ struct PaperDisturbance {
 private:
     VecU at_fractional_sample(Scalar k) const {
         const Scalar pi = Scalar(3.14159265358979323846);
-        return VecU::Constant(amplitude * std::sin(Scalar(0.001) * pi * k));
+        return VecU::Constant(amplitude * scenario_sin(Scalar(0.001) * pi * k));
     }
 };
 

@@ -8,12 +8,16 @@ endif()
 include(cmake/Mps2Image.cmake)
 add_subdirectory(board/mps2)
 
-# smoke: libdpc on the target, timed with hal_cycle_counter().
+# smoke: libdpc on the target, timed with hal_cycle_counter(). A plain add_test of the
+# image: the toolchain's CMAKE_CROSSCOMPILING_EMULATOR runs it under QEMU, and the guest's
+# exit status is the test result.
 mps2_add_image(smoke SOURCES app/smoke_main.c LIBRARIES dpc::dpc)
-mps2_add_qemu_test(smoke smoke REGEX "dpc smoke: done" TIMEOUT 60)
+add_test(NAME smoke COMMAND smoke)
+set_tests_properties(smoke PROPERTIES TIMEOUT 60 LABELS qemu
+                     FAIL_REGULAR_EXPRESSION "FAULT:|assertion failed|abort[(][)] called")
 
 # Deliberate faults: each must end in the fault report and BOARD_EXIT_FAULT (3), not in
-# a hang or QEMU's own lockup abort.
+# a hang or QEMU's own lockup abort; a failed assert() in BOARD_EXIT_ABORT (4).
 mps2_add_image(fault_div0 SOURCES app/fault_main.c)
 target_compile_definitions(fault_div0 PRIVATE FAULT_KIND=FAULT_DIV0)
 mps2_add_qemu_test(fault_div0_reported fault_div0 STATUS 3
@@ -24,11 +28,15 @@ target_compile_definitions(fault_bad_call PRIVATE FAULT_KIND=FAULT_BAD_CALL)
 mps2_add_qemu_test(fault_bad_call_reported fault_bad_call STATUS 3
                    REGEX "FAULT: UsageFault.*INVSTATE.*PC=0x00000100" TIMEOUT 30)
 
+mps2_add_image(assert_fail SOURCES app/assert_main.c)
+mps2_add_qemu_test(assert_fail_reported assert_fail STATUS 4
+                   REGEX "assertion failed: zero == 1 [(].*assert_main[.]c:[0-9]+, main[)]" TIMEOUT 30)
+
 # The SysTick-to-instruction factor that hal_cycle_counter() assumes, measured.
 if(NOT HAL_MPS2_USE_DWT)
   mps2_add_image(systick_calibration SOURCES app/systick_calibration_main.c)
   mps2_add_qemu_test(systick_calibration systick_calibration
-                     REGEX "instructions per SysTick tick: 40[.]000" TIMEOUT 30)
+                     REGEX "short: .* tick: 40[.]000.*wrap: .*across a wrap: .* tick: 40[.]000" TIMEOUT 60)
 endif()
 
 # Sizes (text, data, bss) of libdpc.a per object and in total, and of every image. In

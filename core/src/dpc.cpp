@@ -39,8 +39,8 @@ static_assert(static_cast<int>(dpc::Status::NullPointer) == DPC_ERR_NULL_POINTER
 static_assert(static_cast<int>(dpc::Status::PrecomputeOverflow) == DPC_ERR_PRECOMPUTE_OVERFLOW, "status tables disagree");
 static_assert(static_cast<int>(dpc::Mode::None) == DPC_MODE_NONE, "mode tables disagree");
 
-Storage *storage_of(dpc_t *self) { return reinterpret_cast<Storage *>(self->opaque); }
-const Storage *storage_of(const dpc_t *self) { return reinterpret_cast<const Storage *>(self->opaque); }
+Storage *storage_of(dpc_t *self) { return static_cast<Storage *>(static_cast<void *>(self->opaque)); }
+const Storage *storage_of(const dpc_t *self) { return static_cast<const Storage *>(static_cast<const void *>(self->opaque)); }
 
 /// The running controller, or nullptr for NULL / never-initialized storage.
 const Ctl *controller_of(const dpc_t *self) {
@@ -143,7 +143,10 @@ dpc_status_t dpc_delay_steps(float delay_s, float T, uint16_t *delay_steps) {
 void dpc_config_paper(dpc_config_t *cfg) {
     if (cfg == nullptr) return;
     Ctl::Params p;
-    (void)dpc::paper_controller_params(dpc::paper_heli_params<float>(), dpc::Discretization::Euler, p);
+    if (!dpc::ok(dpc::paper_controller_params(dpc::paper_heli_params<float>(), dpc::Discretization::Euler, p))) {
+        *cfg = dpc_config_t{};
+        return;
+    }
     dpc_config_t c{};
     c.T = p.sample_period_s;
     c.delay_steps = static_cast<uint16_t>(p.delay_steps);

@@ -9,7 +9,9 @@ if(NOT rc EQUAL 0)
 endif()
 
 # Itanium mangling: _Znwj/_Znaj = new/new[] (size_t = unsigned int), _ZdlPv/_ZdaPv =
-# delete/delete[], with any suffix (sized, aligned, nothrow variants).
+# delete/delete[], with any suffix (sized, aligned, nothrow variants). The placement
+# forms only construct in given storage; at -O0 they are emitted as weak functions.
+set(allowed "^(_ZnwjPv|_ZnajPv|_ZdlPvS_|_ZdaPvS_)$")
 set(forbidden "^(__wrap_)?(malloc|free|calloc|realloc|memalign|aligned_alloc|posix_memalign|valloc|pvalloc)$"
               "^_(malloc|free|calloc|realloc|memalign)_r$"
               "^_?_sbrk(_r)?$"
@@ -22,6 +24,9 @@ foreach(line IN LISTS lines)
   # "<addr> <type> <name>" or, for undefined symbols, "<spaces> U <name>"
   if(line MATCHES "^[0-9a-fA-F ]* ([A-Za-z]) ([^ ]+)$")
     set(name "${CMAKE_MATCH_2}")
+    if(name MATCHES "${allowed}")
+      continue()
+    endif()
     foreach(re IN LISTS forbidden)
       if(name MATCHES "${re}")
         list(APPEND found "${line}")

@@ -30,8 +30,8 @@ bool matrix_exponential(const Eigen::Matrix<Scalar, N, N> &M, Eigen::Matrix<Scal
     const Mat X = M * scale;
     constexpr int degree = 12;
     E = Mat::Identity();  // Horner: I + X (I + X/2 (I + X/3 (...)))
-    for (int j = degree; j >= 1; --j) E = Mat::Identity() + (X * E) / Scalar(j);
-    for (int i = 0; i < squarings; ++i) E = (E * E).eval();
+    for (int j = degree; j >= 1; --j) E = (Mat::Identity() + X.lazyProduct(E) / Scalar(j)).eval();
+    for (int i = 0; i < squarings; ++i) E = E.lazyProduct(E).eval();
     return all_finite(E);
 }
 

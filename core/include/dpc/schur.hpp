@@ -20,7 +20,7 @@ bool is_schur_stable(const Eigen::Matrix<Scalar, N, N> &M) {
         const Scalar inf_norm = P.cwiseAbs().rowwise().sum().maxCoeff();
         if (!std::isfinite(inf_norm)) return false;  // NaN input, or powers that overflowed
         if (inf_norm < Scalar(1)) return true;
-        P = (P * P).eval();
+        P = P.lazyProduct(P).eval();  // coefficient-based: no GEMM path, no heap fallback
     }
     return false;
 }

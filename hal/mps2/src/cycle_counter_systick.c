@@ -39,8 +39,13 @@ uint32_t hal_mps2_systick_ticks(void)
         if (pending != 0u) value = CM_SYST_CVR;
     } while (wraps != s_wraps);
     if (pending != 0u) wraps += 1u;
+    /* A period runs 0xFFFFFF down to 0; the exception pends on 1 -> 0 and the reload
+     * follows one tick later, so 0 is the last tick of the period that `wraps` already
+     * counts as complete. 0 is also the state after start, before the first load (which
+     * does not pend). Reading 0 as 2^24 puts both one tick before the next period. */
+    const uint32_t below_reload = value == 0u ? CM_SYST_MAX_RELOAD + 1u : value;
     /* Modulo 2^32 on purpose: differences stay right across the wrap. */
-    return (wraps << 24) + (CM_SYST_MAX_RELOAD - value);
+    return (wraps << 24) + (CM_SYST_MAX_RELOAD - below_reload);
 }
 
 uint32_t hal_cycle_counter(void)

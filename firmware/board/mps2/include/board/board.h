@@ -18,7 +18,7 @@ extern "C" {
 
 /** Exit status of an image that took a fault or an unexpected exception. */
 #define BOARD_EXIT_FAULT 3
-/** Exit status of an image that called abort(). */
+/** Exit status of an image that called abort() or failed an assert(). */
 #define BOARD_EXIT_ABORT 4
 
 /** Fills the unused stack below the caller with a pattern (call before the code to

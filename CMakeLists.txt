@@ -15,6 +15,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(DPC_MAX_DELAY 64 CACHE STRING "Delay capacity of libdpc in samples (1..65535)")
 set(DPC_MAX_ORDER 4 CACHE STRING "Highest disturbance-predictor order of libdpc")
 option(DPC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(DPC_BUILD_TESTS "Build the host tests (needs doctest)" ON)
 
 if(NOT DPC_MAX_DELAY MATCHES "^[0-9]+$" OR DPC_MAX_DELAY LESS 1 OR DPC_MAX_DELAY GREATER 65535)
   message(FATAL_ERROR "DPC_MAX_DELAY must be an integer in 1..65535, got '${DPC_MAX_DELAY}'")
@@ -30,15 +31,20 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(core)
 
-if(CMAKE_CROSSCOMPILING)
-  # Target side: library, firmware images and their emulated tests (issue: firmware).
-  enable_testing()
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/firmware/CMakeLists.txt")
-    add_subdirectory(hal)
-    add_subdirectory(firmware)
-  endif()
-else()
-  enable_testing()
+# Plants and scenario: header-only, scalar-templated and heap-free, so that the host
+# tools and the target images build the same sources.
+add_library(dpc_plant INTERFACE)
+add_library(dpc::plant ALIAS dpc_plant)
+target_include_directories(dpc_plant INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/sim_host/plant
+                                               ${CMAKE_CURRENT_SOURCE_DIR}/sim_host/scenario)
+target_link_libraries(dpc_plant INTERFACE dpc::core)
+
+enable_testing()
+add_subdirectory(hal)       # the loop's boundary: host stub or mps2 board, plus the simulated airframe
+add_subdirectory(firmware)  # the flight-control loop; on the target also the images and their tests
+if(NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(sim_host)
-  add_subdirectory(tests)
+  if(DPC_BUILD_TESTS)
+    add_subdirectory(tests)
+  endif()
 endif()

@@ -1,5 +1,39 @@
-# Firmware images for QEMU's mps2 boards and their tests under the emulator
+# The flight-control loop, built for the host (against hal/host) and for the target, and
+# the firmware images for QEMU's mps2 boards with their tests under the emulator
 # (toolchains/arm-none-eabi-cortex-m7.cmake: mps2-an500, -cortex-m4.cmake: mps2-an386).
+
+# fc_loop: one source for host and target. It sees dpc.h and hal.h, nothing else.
+add_library(fc_loop STATIC loop/fc_loop.cpp)
+target_include_directories(fc_loop PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/loop")
+target_link_libraries(fc_loop PUBLIC dpc::dpc hal::api PRIVATE hal::fmt dpc::plant)
+dpc_set_warnings(fc_loop)
+
+# fc_strict: libdpc, the airframe and the loop compiled together in plain IEEE evaluation
+# order: no fused multiply-add (-ffp-contract=off) and no SIMD reordering of Eigen's sums
+# (EIGEN_DONT_VECTORIZE). Built on host and target alike, the two compute the same bits,
+# which is what the exact firmware-in-the-loop test checks.
+add_library(fc_strict STATIC ${PROJECT_SOURCE_DIR}/core/src/dpc.cpp ${PROJECT_SOURCE_DIR}/hal/sim/airframe.cpp
+                             loop/fc_loop.cpp)
+target_include_directories(fc_strict PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/loop")
+target_link_libraries(fc_strict PUBLIC dpc::core hal::api PRIVATE hal::fmt dpc::plant)
+target_compile_options(fc_strict PRIVATE -ffp-contract=off)
+target_compile_definitions(fc_strict PRIVATE EIGEN_DONT_VECTORIZE)
+dpc_set_warnings(fc_strict)
+
+if(NOT CMAKE_CROSSCOMPILING)
+  # The host stub programs: the same main as the target images, options on the command line.
+  add_executable(fc_scenario_host app/fc_scenario_main.cpp)
+  target_compile_definitions(fc_scenario_host PRIVATE FC_HOST)
+  target_link_libraries(fc_scenario_host PRIVATE fc_loop hal::airframe hal::host hal::fmt)
+  dpc_set_warnings(fc_scenario_host)
+  add_executable(fc_scenario_host_strict app/fc_scenario_main.cpp)
+  target_compile_definitions(fc_scenario_host_strict PRIVATE FC_HOST)
+  target_link_libraries(fc_scenario_host_strict PRIVATE fc_strict hal::host hal::fmt)
+  dpc_set_warnings(fc_scenario_host_strict)
+  add_executable(fil_compare tools/fil_compare.cpp)
+  dpc_set_warnings(fil_compare)
+  return()
+endif()
 if(NOT DPC_BOARD MATCHES "^mps2-")
   message(STATUS "firmware: no board support for DPC_BOARD='${DPC_BOARD}'; no images")
   return()
@@ -38,6 +72,70 @@ if(NOT HAL_MPS2_USE_DWT)
   mps2_add_qemu_test(systick_calibration systick_calibration
                      REGEX "short: .* tick: 40[.]000.*wrap: .*across a wrap: .* tick: 40[.]000" TIMEOUT 60)
 endif()
+
+# ---------------------------------------------------------------------------------------
+# The paper scenario through fc_loop on the target (firmware/app/fc_scenario_main.cpp,
+# the host stub's main), one image per configuration.
+function(fc_add_scenario_image name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "DEFINITIONS;LIBRARIES")
+  mps2_add_image(${name} SOURCES app/fc_scenario_main.cpp LIBRARIES ${arg_LIBRARIES} hal::fmt)
+  target_compile_definitions(${name} PRIVATE ${arg_DEFINITIONS})
+endfunction()
+
+set(fc_default_stack fc_loop hal::airframe)
+fc_add_scenario_image(fc_scenario LIBRARIES ${fc_default_stack})
+mps2_add_qemu_test(fc_scenario_proposed fc_scenario REGEX "steps 10000 rejected 0" TIMEOUT 120)
+foreach(mode DOB_HOLD CORRECTED CLASSIC)
+  string(TOLOWER "${mode}" lower)
+  fc_add_scenario_image(fc_scenario_${lower} LIBRARIES ${fc_default_stack} DEFINITIONS FC_MODE=DPC_MODE_${mode})
+  mps2_add_qemu_test(fc_scenario_${lower} fc_scenario_${lower} REGEX "steps 10000 rejected 0" TIMEOUT 120)
+endforeach()
+# Mode none diverges with the 0.3 s delay: float overflows and dpc_step says so.
+fc_add_scenario_image(fc_scenario_none LIBRARIES ${fc_default_stack} DEFINITIONS FC_MODE=DPC_MODE_NONE)
+mps2_add_qemu_test(fc_scenario_none fc_scenario_none STATUS 5
+                   REGEX "rejected k=[0-9]+ status=-18 [(]step arithmetic overflowed" TIMEOUT 120)
+fc_add_scenario_image(fc_scenario_continuous LIBRARIES ${fc_default_stack}
+                      DEFINITIONS FC_PLANT=HAL_PLANT_CONTINUOUS FC_STEPS=2000)
+mps2_add_qemu_test(fc_scenario_continuous fc_scenario_continuous REGEX "steps 2000 rejected 0" TIMEOUT 120)
+# Fault drill: a NaN state at k = 500 is reported with its documented status, the safe
+# command is applied and the loop carries on; the image ends with FC_EXIT_REJECTED (5).
+fc_add_scenario_image(fc_fault_nan_state LIBRARIES ${fc_default_stack}
+                      DEFINITIONS FC_INJECT_NAN_AT=500 FC_STEPS=1000)
+mps2_add_qemu_test(fc_fault_nan_state fc_fault_nan_state STATUS 5
+                   REGEX "rejected k=500 status=-15 [(]state x[(]k[)] holds a NaN or Inf; step rejected[)].*steps 1000 rejected 1 first_status -15 at 500"
+                   TIMEOUT 60)
+
+# Firmware-in-the-loop equivalence against the host stub of the same loop: a host build
+# of this source tree (the "host twin") runs fc_scenario_host{,_strict}; fil_compare
+# checks the 2000 rows. Default build (fused multiply-add on the target): |dx| <= 1e-5.
+# Strict build on both sides: bit-identical.
+fc_add_scenario_image(fc_fil LIBRARIES ${fc_default_stack} DEFINITIONS FC_STEPS=2000 FC_LOG_ROWS=1)
+fc_add_scenario_image(fc_fil_strict LIBRARIES fc_strict DEFINITIONS FC_STEPS=2000 FC_LOG_ROWS=1)
+
+include(ExternalProject)
+set(host_twin_dir "${CMAKE_BINARY_DIR}/host_twin")
+ExternalProject_Add(host_twin
+  SOURCE_DIR "${PROJECT_SOURCE_DIR}"
+  BINARY_DIR "${host_twin_dir}"
+  CMAKE_ARGS -DCMAKE_BUILD_TYPE=Release -DDPC_MAX_DELAY=${DPC_MAX_DELAY} -DDPC_MAX_ORDER=${DPC_MAX_ORDER}
+             -DDPC_BUILD_TESTS=OFF
+  BUILD_COMMAND "${CMAKE_COMMAND}" --build "${host_twin_dir}" --target fc_scenario_host fc_scenario_host_strict fil_compare
+  INSTALL_COMMAND ""
+  BUILD_ALWAYS ON
+  USES_TERMINAL_BUILD ON)
+add_custom_target(fil_images ALL DEPENDS host_twin fc_fil fc_fil_strict)
+
+string(REPLACE ";" "|" fil_emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
+function(fc_add_fil_test test image host_program mode)
+  add_test(NAME ${test}
+           COMMAND "${CMAKE_COMMAND}" "-DHOST=${host_twin_dir}/firmware/${host_program}"
+                   "-DHOST_ARGS=--steps|2000|--rows" "-DEMULATOR=${fil_emulator}" "-DELF=$<TARGET_FILE:${image}>"
+                   "-DCOMPARE=${host_twin_dir}/firmware/fil_compare" "-DMODE=${mode}"
+                   "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/${test}" -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/fil_check.cmake")
+  set_tests_properties(${test} PROPERTIES TIMEOUT 400 LABELS qemu)
+endfunction()
+fc_add_fil_test(fil_equivalence_fused fc_fil fc_scenario_host "--tolerance|1e-5")
+fc_add_fil_test(fil_equivalence_exact fc_fil_strict fc_scenario_host_strict "--exact")
 
 # Sizes (text, data, bss) of libdpc.a per object and in total, and of every image. In
 # the images, bss includes the stack region (MPS2_STACK_SIZE).

@@ -1,12 +1,5 @@
 # Host side: plants, the paper scenario, and the dpc_sim study tool.
 
-# Plants and scenario: header-only, scalar-templated, heap-free; the target image builds
-# the same sources.
-add_library(dpc_plant INTERFACE)
-add_library(dpc::plant ALIAS dpc_plant)
-target_include_directories(dpc_plant INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/plant ${CMAKE_CURRENT_SOURCE_DIR}/scenario)
-target_link_libraries(dpc_plant INTERFACE dpc::core)
-
 # The simulation library behind dpc_sim (also used by the tests).
 add_library(dpc_simlib STATIC src/simulation.cpp src/report.cpp src/cli.cpp)
 target_include_directories(dpc_simlib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -32,3 +25,9 @@ add_custom_target(paper
   DEPENDS dpc_sim
   COMMENT "Paper Sec. IV study: five controllers, comparison table and figures in out/paper/"
   USES_TERMINAL)
+
+# Host benchmarks (figures, not tests): sim_host/bench/run_bench.sh drives them.
+add_executable(dpc_bench bench/dpc_bench.cpp)
+target_link_libraries(dpc_bench PRIVATE dpc_simlib)
+target_include_directories(dpc_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bench)
+dpc_set_warnings(dpc_bench)

@@ -9,7 +9,7 @@
 #include "board/board.h"
 #include "dpc/dpc.h"
 #include "hal/hal.h"
-#include "hal_mps2/fmt.h"
+#include "hal/fmt.h"
 
 #define SMOKE_STEPS 1000u
 

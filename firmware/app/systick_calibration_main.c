@@ -11,7 +11,7 @@
 #include "hal/hal.h"
 #include "hal_mps2/cortex_m.h"
 #include "hal_mps2/cycle_counter.h"
-#include "hal_mps2/fmt.h"
+#include "hal/fmt.h"
 
 #define LOOP_ITERATIONS 2000000u
 #define LONG_LOOP_ITERATIONS 400000000u

@@ -8,7 +8,7 @@
 #include "board/board.h"
 #include "hal/hal.h"
 #include "hal_mps2/cortex_m.h"
-#include "hal_mps2/fmt.h"
+#include "hal/fmt.h"
 
 extern uint32_t __stack_bottom[], __stack_top[];
 

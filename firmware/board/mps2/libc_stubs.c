@@ -8,7 +8,7 @@
  */
 #include "board/board.h"
 #include "hal/hal.h"
-#include "hal_mps2/fmt.h"
+#include "hal/fmt.h"
 
 /* Declared here, not via <unistd.h>/<stdlib.h>/<assert.h>: hal_exit() is not marked
  * noreturn, so newlib's noreturn prototypes would not match these bodies. */

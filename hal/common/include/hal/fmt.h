@@ -11,8 +11,8 @@
  *     fmt_f32(&f, u[0]);
  *     hal_log(line);
  */
-#ifndef HAL_MPS2_FMT_H
-#define HAL_MPS2_FMT_H
+#ifndef HAL_FMT_H
+#define HAL_FMT_H
 
 #include <stddef.h>
 #include <stdint.h>
@@ -63,4 +63,4 @@ void fmt_f32(fmt_t *f, float v);
 }
 #endif
 
-#endif /* HAL_MPS2_FMT_H */
+#endif /* HAL_FMT_H */

@@ -1,5 +1,5 @@
 /* Heap-free formatting (see fmt.h). */
-#include "hal_mps2/fmt.h"
+#include "hal/fmt.h"
 
 #include <string.h>
 

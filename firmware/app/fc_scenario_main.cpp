@@ -1,0 +1,130 @@
+// The paper scenario through the flight-control loop: the same source is the host stub
+// program (hal/host, options from the command line) and the target image (hal/mps2,
+// options fixed at build time by the FC_* definitions below).
+#include <cstdlib>
+#include <cstring>
+
+#include "dpc/dpc.h"
+#include "fc_loop.h"
+#include "hal/fmt.h"
+#include "hal/hal.h"
+
+#ifndef FC_MODE
+#define FC_MODE DPC_MODE_PROPOSED
+#endif
+#ifndef FC_STEPS
+#define FC_STEPS 10000
+#endif
+#ifndef FC_LOG_ROWS
+#define FC_LOG_ROWS 0
+#endif
+#ifndef FC_PLANT
+#define FC_PLANT HAL_PLANT_DISCRETE
+#endif
+#ifndef FC_INJECT_NAN_AT
+#define FC_INJECT_NAN_AT FC_NO_FAULT_INJECTION
+#endif
+#ifndef DPC_BOARD_NAME
+#define DPC_BOARD_NAME "host"
+#endif
+
+namespace {
+
+constexpr int kExitBadSetup = 2;
+
+struct Scenario {
+    int mode = FC_MODE;
+    uint32_t steps = FC_STEPS;
+    int log_rows = FC_LOG_ROWS;
+    int plant = FC_PLANT;
+    uint32_t inject_nan_at = FC_INJECT_NAN_AT;
+};
+
+#if defined(FC_HOST)
+/// Host only: --mode M --steps N --rows --plant discrete|continuous --inject-nan-at K.
+bool parse(int argc, char **argv, Scenario &s) {
+    for (int i = 1; i < argc; ++i) {
+        const char *a = argv[i];
+        const char *v = i + 1 < argc ? argv[i + 1] : nullptr;
+        if (std::strcmp(a, "--rows") == 0) {
+            s.log_rows = 1;
+            continue;
+        }
+        if (v == nullptr) return false;
+        ++i;
+        if (std::strcmp(a, "--mode") == 0) {
+            s.mode = -1;
+            for (int m = 0; m <= 4; ++m)
+                if (std::strcmp(v, dpc_mode_str(static_cast<dpc_mode_t>(m))) == 0) s.mode = m;
+            if (s.mode < 0) return false;
+        } else if (std::strcmp(a, "--steps") == 0) {
+            s.steps = static_cast<uint32_t>(std::strtoul(v, nullptr, 10));
+        } else if (std::strcmp(a, "--plant") == 0) {
+            if (std::strcmp(v, "discrete") != 0 && std::strcmp(v, "continuous") != 0) return false;
+            s.plant = std::strcmp(v, "discrete") == 0 ? HAL_PLANT_DISCRETE : HAL_PLANT_CONTINUOUS;
+        } else if (std::strcmp(a, "--inject-nan-at") == 0) {
+            s.inject_nan_at = static_cast<uint32_t>(std::strtoul(v, nullptr, 10));
+        } else {
+            return false;
+        }
+    }
+    return true;
+}
+#endif
+
+void log_banner(const Scenario &s) {
+    char line[160];
+    fmt_t f;
+    fmt_init(&f, line, sizeof line);
+    fmt_str(&f, "fc_scenario board=");
+    fmt_str(&f, DPC_BOARD_NAME);
+    fmt_str(&f, " mode=");
+    fmt_str(&f, dpc_mode_str(static_cast<dpc_mode_t>(s.mode)));
+    fmt_str(&f, " plant=");
+    fmt_str(&f, s.plant == HAL_PLANT_DISCRETE ? "discrete" : "continuous");
+    fmt_str(&f, " steps=");
+    fmt_u32(&f, s.steps);
+    fmt_str(&f, " sizeof(dpc_t)=");
+    fmt_u32(&f, static_cast<uint32_t>(sizeof(dpc_t)));
+    hal_log(line);
+}
+
+dpc_t g_controller;  // static storage: the firmware owns it, the library never allocates
+
+}  // namespace
+
+int main(int argc, char **argv) {
+    Scenario s;
+#if defined(FC_HOST)
+    if (!parse(argc, argv, s)) {
+        hal_log("usage: fc_scenario_host [--mode M] [--steps N] [--rows] [--plant discrete|continuous] "
+                "[--inject-nan-at K]");
+        return kExitBadSetup;
+    }
+#else
+    (void)argc;
+    (void)argv;
+#endif
+    log_banner(s);
+    dpc_config_t cfg;
+    dpc_config_paper(&cfg);
+    cfg.mode = static_cast<dpc_mode_t>(s.mode);
+    const hal_airframe_t airframe = {static_cast<hal_plant_kind_t>(s.plant), cfg.T, cfg.delay_steps, 10.0f, 3.8f,
+                                     0.01f};
+    if (hal_init(&airframe) != 0) {
+        hal_log("hal_init failed");
+        return kExitBadSetup;
+    }
+    const dpc_status_t init = dpc_init(&g_controller, &cfg);
+    if (init != DPC_OK) {
+        hal_log(dpc_status_str(init));
+        return kExitBadSetup;
+    }
+    const fc_loop_options_t options = {s.steps, cfg.T,
+                                       static_cast<uint16_t>(s.mode == DPC_MODE_NONE ? 0 : cfg.delay_steps),
+                                       s.log_rows, s.inject_nan_at};
+    fc_loop_stats_t stats;
+    fc_loop_run(&g_controller, &options, &stats);
+    fc_loop_report(&stats);
+    return stats.rejected == 0 ? 0 : FC_EXIT_REJECTED;
+}

@@ -1,0 +1,54 @@
+/*
+ * The flight-control loop: one source, built into the host stub (sim_host, hal/host) and
+ * into the Cortex-M images (hal/mps2). It depends on dpc.h and hal.h only.
+ *
+ * Each tick k:  x(k) <- hal_read_state;  x_ref = x_d(k + lead);  dpc_step;
+ *               hal_write_actuators(u(k));  record;  hal_wait_tick.
+ */
+#ifndef FC_LOOP_H
+#define FC_LOOP_H
+
+#include <stdint.h>
+
+#include "dpc/dpc.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define FC_NO_FAULT_INJECTION UINT32_MAX
+#define FC_EXIT_REJECTED 5 /**< exit status of a scenario in which dpc_step rejected a step */
+
+typedef struct {
+    uint32_t steps;          /**< ticks to run */
+    float sample_period_s;   /**< [s] T of the reference x_d(k) (MODEL.md section 5) */
+    uint16_t lead_steps;     /**< reference lead: x_ref = x_d(k + lead), h, or 0 in mode none */
+    int log_rows;            /**< nonzero: one line per tick with x(k) and u(k) as exact float bits */
+    uint32_t inject_nan_at;  /**< fault drill: x(k) is replaced by NaN at this tick */
+} fc_loop_options_t;
+
+typedef struct {
+    uint32_t steps;               /**< ticks run */
+    uint32_t rejected;            /**< dpc_step calls that did not return DPC_OK */
+    dpc_status_t first_rejection; /**< status of the first rejected step (DPC_OK if none) */
+    uint32_t first_rejected_at;   /**< its tick */
+    uint32_t step_cost_min;       /**< dpc_step cost, in hal_cycle_unit() */
+    uint32_t step_cost_max;
+    uint64_t step_cost_sum;
+    uint32_t checksum;            /**< FNV-1a over the bits of every x(k) and u(k) */
+    float x_final[6];             /**< x at the last tick */
+} fc_loop_stats_t;
+
+/** Runs the loop on an initialized controller. A rejected step is logged, its safe command
+ *  applied (dpc_step wrote it), and the controller reset before the next tick, as dpc.h
+ *  recommends. Row lines: "row <k> <x0..x5> <u0..u2>" with 8-hex-digit float bits. */
+void fc_loop_run(dpc_t *controller, const fc_loop_options_t *options, fc_loop_stats_t *stats);
+
+/** Logs the summary lines: steps, rejections, final state (hex), checksum, step cost. */
+void fc_loop_report(const fc_loop_stats_t *stats);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* FC_LOOP_H */

@@ -48,3 +48,6 @@ if(NOT CMAKE_CROSSCOMPILING)
     add_subdirectory(tests)
   endif()
 endif()
+
+# A downstream project finds the installed package (host, and the cross toolchain).
+include(tests/consumer/consumer_test.cmake)

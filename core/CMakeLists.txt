@@ -21,3 +21,18 @@ target_include_directories(dpc PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(dpc PRIVATE $<BUILD_INTERFACE:dpc_core>)
 dpc_set_warnings(dpc)
+
+# Installation: cmake --install gives include/dpc/, lib/libdpc.a and a CMake package, so
+# that a firmware project does find_package(dpc) and links dpc::dpc.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS dpc dpc_core EXPORT dpcTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/dpc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h" PATTERN "*.hpp")
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/generated/dpc/dpc_build_config.h" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/dpc)
+install(EXPORT dpcTargets NAMESPACE dpc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dpc)
+set_target_properties(dpc_core PROPERTIES EXPORT_NAME core)
+configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/dpcConfig.cmake.in"
+  "${CMAKE_CURRENT_BINARY_DIR}/dpcConfig.cmake" INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dpc)
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/dpcConfigVersion.cmake" COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/dpcConfig.cmake" "${CMAKE_CURRENT_BINARY_DIR}/dpcConfigVersion.cmake"
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dpc)

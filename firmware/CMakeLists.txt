@@ -17,7 +17,7 @@ add_library(fc_strict STATIC ${PROJECT_SOURCE_DIR}/core/src/dpc.cpp ${PROJECT_SO
 target_include_directories(fc_strict PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/loop")
 target_link_libraries(fc_strict PUBLIC dpc::core hal::api PRIVATE hal::fmt dpc::plant)
 target_compile_options(fc_strict PRIVATE -ffp-contract=off)
-target_compile_definitions(fc_strict PRIVATE EIGEN_DONT_VECTORIZE)
+target_compile_definitions(fc_strict PRIVATE EIGEN_DONT_VECTORIZE DPC_PORTABLE_KERNELS)
 dpc_set_warnings(fc_strict)
 
 if(NOT CMAKE_CROSSCOMPILING)
@@ -105,6 +105,10 @@ mps2_add_qemu_test(fc_fault_nan_state fc_fault_nan_state STATUS 5
                    REGEX "rejected k=500 status=-15 [(]state x[(]k[)] holds a NaN or Inf; step rejected[)].*steps 1000 rejected 1 first_status -15 at 500"
                    TIMEOUT 60)
 
+# The VFP (VLDM) horizon kernel computes the bits of the portable one.
+mps2_add_image(kernel_check SOURCES app/kernel_check_main.cpp LIBRARIES dpc::core hal::fmt)
+mps2_add_qemu_test(kernel_check kernel_check REGEX "kernel_check: runs 1300 mismatches 0" TIMEOUT 60)
+
 # Firmware-in-the-loop equivalence against the host stub of the same loop: a host build
 # of this source tree (the "host twin") runs fc_scenario_host{,_strict}; fil_compare
 # checks the 2000 rows. Default build (fused multiply-add on the target): |dx| <= 1e-5.
@@ -151,3 +155,31 @@ if(DPC_ARM_SIZE)
   add_custom_target(size_report COMMAND ${size_command} DEPENDS dpc ${images} VERBATIM)
   add_test(NAME size_report COMMAND ${size_command})
 endif()
+
+# ---------------------------------------------------------------------------------------
+# Benchmark images (figures, not tests): exact instructions per dpc_step and friends at
+# -O2 and -Os. sim_host/bench/run_bench.sh runs them; ctest runs a short version so that
+# they cannot rot. The dynamic-Eigen baseline needs a heap: these images link one.
+function(fc_add_bench_image name opt steps baseline_steps)
+  mps2_add_image(${name} ALLOW_HEAP
+    SOURCES bench/bench_main.cpp bench/exact_count.c bench/copy_words.c
+            ${PROJECT_SOURCE_DIR}/core/src/dpc.cpp ${PROJECT_SOURCE_DIR}/hal/sim/airframe.cpp
+    LIBRARIES dpc::core dpc::plant hal::fmt)
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/bench" "${PROJECT_SOURCE_DIR}/sim_host/bench")
+  target_compile_options(${name} PRIVATE -${opt})
+  target_compile_definitions(${name} PRIVATE BENCH_OPT="${opt}" BENCH_STEPS=${steps} BENCH_BASELINE_STEPS=${baseline_steps})
+endfunction()
+set(DPC_BENCH_STEPS 10000 CACHE STRING "Scenario samples per mode in the benchmark images")
+fc_add_bench_image(bench_O2 O2 ${DPC_BENCH_STEPS} 300)
+fc_add_bench_image(bench_Os Os ${DPC_BENCH_STEPS} 300)
+fc_add_bench_image(bench_quick O2 200 40)
+
+# For the flash and stack figures: libdpc's source at -Os, and at the default -O2 with
+# GCC's stack usage (.su) and call graph (.ci) next to the object.
+add_library(dpc_Os STATIC ${PROJECT_SOURCE_DIR}/core/src/dpc.cpp)
+target_link_libraries(dpc_Os PRIVATE dpc::core)
+target_compile_options(dpc_Os PRIVATE -Os)
+add_library(dpc_stack_usage OBJECT ${PROJECT_SOURCE_DIR}/core/src/dpc.cpp)
+target_link_libraries(dpc_stack_usage PRIVATE dpc::core)
+target_compile_options(dpc_stack_usage PRIVATE -fstack-usage -fcallgraph-info=su)
+mps2_add_qemu_test(bench_quick bench_quick REGEX "selfcheck ok.*mode proposed steps 200 accepted 200.*bench done" TIMEOUT 300)

@@ -172,7 +172,7 @@ TEST_CASE("a rejected init leaves fresh storage untouched and a running controll
     CHECK(std::memcmp(u1, u2, sizeof u1) == 0);
 }
 
-TEST_CASE("a rejected step changes nothing and returns the documented safe command") {
+TEST_CASE("a step rejected for its inputs changes no byte and returns the documented safe command") {
     dpc_config_t cfg = paper();
     cfg.u_max[2] = -5.0f;  // the trim hold -M_d = -4.763 N is clamped to the limit
     cfg.u_min[2] = -6.0f;
@@ -201,12 +201,34 @@ TEST_CASE("a rejected step changes nothing and returns the documented safe comma
     check_rejected(dpc_step(ctl.get(), kX, nullptr, nullptr, u), DPC_ERR_NULL_POINTER, u);
     CHECK(dpc_step(ctl.get(), kX, kRef, nullptr, nullptr) == DPC_ERR_NULL_POINTER);
     CHECK(same_bytes(*ctl, snapshot));
-    // Finite but huge: the prediction overflows float.
-    const float huge[6] = {FLT_MAX, FLT_MAX, FLT_MAX, FLT_MAX, FLT_MAX, FLT_MAX};
-    check_rejected(dpc_step(ctl.get(), huge, kRef, nullptr, u), DPC_ERR_STEP_OVERFLOW, u);
     float safe[3];
     CHECK(dpc_safe_command(ctl.get(), safe) == DPC_OK);
     CHECK(std::memcmp(safe, expected_safe, sizeof safe) == 0);
+}
+
+TEST_CASE("a step rejected for overflow leaves the controller on exactly its old course") {
+    // The overflow is found after the arithmetic, whose scratch (the predictor's spare
+    // state buffer) has been written; the state proper is untouched. Property: from then
+    // on the controller commands, bit for bit, what a copy taken before the step does.
+    auto ctl = running();
+    dpc_t twin = *ctl;
+    const float huge[6] = {FLT_MAX, FLT_MAX, FLT_MAX, FLT_MAX, FLT_MAX, FLT_MAX};
+    float u[3] = {7, 7, 7};
+    CHECK(dpc_step(ctl.get(), huge, kRef, nullptr, u) == DPC_ERR_STEP_OVERFLOW);
+    CHECK(u[0] == 0.0f);
+    CHECK(u[2] == doctest::Approx(-4.76310).epsilon(1e-6));  // the trim hold -M_d
+    for (int k = 0; k < 50; ++k) {
+        float x[6];
+        for (int i = 0; i < 6; ++i) x[i] = kX[i] * static_cast<float>(1 + (k + i) % 5);
+        float a[3], b[3];
+        REQUIRE(dpc_step(ctl.get(), x, kRef, nullptr, a) == DPC_OK);
+        REQUIRE(dpc_step(&twin, x, kRef, nullptr, b) == DPC_OK);
+        REQUIRE(std::memcmp(a, b, sizeof a) == 0);
+    }
+    dpc_telemetry_t ta, tb;
+    REQUIRE(dpc_telemetry(ctl.get(), &ta) == DPC_OK);
+    REQUIRE(dpc_telemetry(&twin, &tb) == DPC_OK);
+    CHECK(std::memcmp(&ta, &tb, sizeof ta) == 0);
 }
 
 TEST_CASE("NULL and uninitialized controllers get zeros and their own status") {

@@ -198,11 +198,10 @@ dpc_status_t dpc_step(dpc_t *self, const float x[6], const float x_ref[6], const
         store_row_major(ctl->safe_command(), u_out);
         return DPC_ERR_NULL_POINTER;
     }
-    const D::VecX xk = Eigen::Map<const D::VecX>(x);
-    const D::VecX ref = Eigen::Map<const D::VecX>(x_ref);
     D::VecU ff, u;
     if (u_ff != nullptr) ff = Eigen::Map<const D::VecU>(u_ff);
-    const dpc::Status s = ctl->step(xk, ref, u_ff != nullptr ? &ff : nullptr, u);
+    const dpc::Status s =
+        ctl->step(Eigen::Map<const D::VecX>(x), Eigen::Map<const D::VecX>(x_ref), u_ff != nullptr ? &ff : nullptr, u);
     store_row_major(u, u_out);
     return to_c(s);
 }

@@ -1,4 +1,4 @@
-# mps2_add_image(<name> SOURCES <src>... [LIBRARIES <lib>...])
+# mps2_add_image(<name> [ALLOW_HEAP] SOURCES <src>... [LIBRARIES <lib>...])
 #
 # One firmware image <name>.elf for the mps2 board: startup, linker script and heap ban
 # come from board_mps2; a link map goes next to it. Registers the ctest <name>_no_heap
@@ -7,7 +7,7 @@
 set(MPS2_CMAKE_DIR "${CMAKE_CURRENT_LIST_DIR}")
 
 function(mps2_add_image name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;LIBRARIES")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "ALLOW_HEAP" "" "SOURCES;LIBRARIES")
   add_executable(${name} ${arg_SOURCES})
   set_target_properties(${name} PROPERTIES SUFFIX ".elf")
   target_link_libraries(${name} PRIVATE board_mps2 ${arg_LIBRARIES})
@@ -15,9 +15,15 @@ function(mps2_add_image name)
   target_link_options(${name} PRIVATE "LINKER:-Map=$<TARGET_FILE_DIR:${name}>/${name}.map")
   dpc_set_warnings(${name})
 
-  add_test(NAME ${name}_no_heap
-           COMMAND "${CMAKE_COMMAND}" "-DNM=${CMAKE_NM}" "-DELF=$<TARGET_FILE:${name}>"
-                   -P "${MPS2_CMAKE_DIR}/check_no_heap.cmake")
+  if(arg_ALLOW_HEAP)
+    # Benchmark baselines only (dynamic-size Eigen): a heap, and no heap check.
+    target_link_libraries(${name} PRIVATE mps2_bench_heap)
+  else()
+    target_link_libraries(${name} PRIVATE mps2_heap_ban)
+    add_test(NAME ${name}_no_heap
+             COMMAND "${CMAKE_COMMAND}" "-DNM=${CMAKE_NM}" "-DELF=$<TARGET_FILE:${name}>"
+                     -P "${MPS2_CMAKE_DIR}/check_no_heap.cmake")
+  endif()
   set_property(GLOBAL APPEND PROPERTY MPS2_IMAGES ${name})
 endfunction()
 

@@ -10,8 +10,9 @@
 //
 // Constants (fixed at init) and State (advanced by step) are separate members; the caller
 // owns the object, which holds no pointer and can live in static memory. No heap, no
-// exceptions, no I/O. Every step does the same arithmetic for a given mode; a step whose
-// inputs or results are not finite changes nothing and returns the safe command.
+// exceptions, no I/O. Every step does the same arithmetic for a given mode. A step whose
+// inputs are not finite writes nothing; one whose results are not finite writes only
+// scratch (the predictor's spare buffer); both return the safe command.
 #pragma once
 
 #include <cstdint>
@@ -22,6 +23,7 @@
 #include "dpc/disturbance_predictor.hpp"
 #include "dpc/finite.hpp"
 #include "dpc/ring_buffer.hpp"
+#include "dpc/small_linalg.hpp"
 
 namespace dpc {
 
@@ -73,45 +75,64 @@ public:
     void reset() {
         State &s = state_;
         s.observer = Observer::initial_state();
-        s.predictor = Predictor::initial_state();
+        s.predictor[0] = s.predictor[1] = Predictor::initial_state();
+        s.predictor_current = 0;
         s.net_input.fill(VecU::Zero());
         s.horizon_input.fill(VecU::Zero());
         s.predictions.fill(VecX::Zero());
-        s.last = Telemetry{VecU::Zero(), VecU::Zero(), VecX::Zero(), VecX::Zero(), VecU::Zero(), 0};
+        s.last = Recorded{VecU::Zero(), VecU::Zero(), VecX::Zero(), VecU::Zero(), 0};
     }
 
-    /// One control period. x = x(k); x_ref = x_d(k+h) (x_d(k) in mode None); u_ff is an
+    /// One control period. x = x(k); x_ref = x_d(k+h) (x_d(k) in mode None), any Eigen
+    /// vector expressions of size NX (e.g. a Map over caller memory: no copy); u_ff is an
     /// optional feedforward added before saturation (nullptr for none). On success u_out is
     /// the command to apply now, trim included. On failure u_out = safe_command() and the
     /// controller is unchanged. Real-time: the same operations at every step of a mode.
-    Status step(const VecX &x, const VecX &x_ref, const VecU *u_ff, VecU &u_out) {
+    template <typename StateVec, typename RefVec>
+    Status step(const Eigen::MatrixBase<StateVec> &x, const Eigen::MatrixBase<RefVec> &x_ref, const VecU *u_ff,
+                VecU &u_out) {
+        static_assert(StateVec::SizeAtCompileTime == NX && RefVec::SizeAtCompileTime == NX, "x and x_ref need NX entries");
         const Constants &c = constants_;
         const State &s = state_;
         if (!c.initialized) {
             u_out.setZero();
             return Status::NotInitialized;
         }
-        if (!all_finite(x)) return reject(Status::NonFiniteState, u_out);
-        if (!all_finite(x_ref)) return reject(Status::NonFiniteReference, u_out);
-        if (u_ff != nullptr && !all_finite(*u_ff)) return reject(Status::NonFiniteFeedforward, u_out);
+        if (!(nonfinite_probe(x) == Scalar(0))) return reject(Status::NonFiniteState, u_out);
+        if (!(nonfinite_probe(x_ref) == Scalar(0))) return reject(Status::NonFiniteReference, u_out);
+        if (u_ff != nullptr && !(nonfinite_probe(*u_ff) == Scalar(0))) return reject(Status::NonFiniteFeedforward, u_out);
+        const int h = c.h;
 
         // (3a) disturbance observer, fed with the input acting now: u(k-h) + M_d.
         VecU dhat;
         typename Observer::State observer_next;
-        c.observer.update(s.observer, x, s.net_input.newest(c.h - 1), dhat, observer_next);
+        c.observer.update(s.observer, x, s.net_input.newest(h - 1), dhat, observer_next);
 
         // (3b) the disturbance the mode lets into the prediction and the control law.
-        VecU Dhat = VecU::Zero();
-        typename Predictor::State predictor_next = s.predictor;
+        // The predictor's next state goes straight into its spare buffer: a rejected step
+        // leaves the current one untouched, and a commit only flips the index.
+        VecU Dhat;
+        Scalar probe = Scalar(0);  // NaN once any result below is not finite
+        const unsigned predictor_next = 1u - s.predictor_current;
         if (c.mode == Mode::Proposed) {
-            c.predictor.update(s.predictor, dhat, Dhat, predictor_next);
+            typename Predictor::State &next = state_.predictor[predictor_next];
+            c.predictor.update(s.predictor[s.predictor_current], dhat, Dhat, next);
+            probe += nonfinite_probe(next);
         } else if (c.mode == Mode::DobHold) {
             Dhat = dhat;
+        } else {
+            Dhat.setZero();
         }
 
         // (3c) xp(k) = A^h x(k) + sum A^i B w(k-1-i); dob-hold holds dhat(k) over the horizon.
-        VecX xp = c.horizon.predict(x, s.horizon_input);
-        if (c.mode == Mode::DobHold) xp.noalias() += c.horizon.horizon_input_sum() * dhat;
+        VecX xp;
+        c.horizon.predict(x, s.horizon_input, xp);
+        if (c.mode == Mode::DobHold) {
+            Scalar held[NX];
+            mat_vec(c.horizon.horizon_input_sum(), dhat, held);
+            DPC_UNROLL
+            for (int r = 0; r < NX; ++r) xp(r) += held[r];
+        }
 
         // (3d) chi(k) = xp(k) + (x(k) - xp(k-h)) once xp(k-h) exists. The "exists" test is
         // a 0/1 weight rather than a branch, so steps before and after k = h cost the same.
@@ -119,32 +140,48 @@ public:
         if (c.mode == Mode::None) {
             chi = x;
         } else if (uses_prediction_correction(c.mode)) {
-            const Scalar have_past_prediction = s.last.steps >= static_cast<std::uint32_t>(c.h) ? Scalar(1) : Scalar(0);
-            chi = xp + have_past_prediction * (x - s.predictions.newest(c.h - 1));
+            const Scalar have_past_prediction = s.last.steps >= static_cast<std::uint32_t>(h) ? Scalar(1) : Scalar(0);
+            const VecX &past_prediction = s.predictions.newest(h - 1);
+            DPC_UNROLL
+            for (int r = 0; r < NX; ++r) chi(r) = xp(r) + have_past_prediction * (x(r) - past_prediction(r));
         } else {
             chi = xp;
         }
 
         // (3e) control law, then saturation; the applied u is what every history records.
-        VecU u = -(c.K * (chi - x_ref)) - Dhat - c.trim;
-        if (u_ff != nullptr) u += *u_ff;
-        u = u.cwiseMax(c.u_min).cwiseMin(c.u_max);
-        const VecU net_input = u + c.trim;
-        const VecU horizon_input = (c.mode == Mode::Proposed) ? VecU(net_input + Dhat) : net_input;
-
-        const bool results_finite = all_finite(u) & all_finite(xp) & all_finite(chi) & all_finite(horizon_input) &
-                                    all_finite(observer_next.z) & all_finite(predictor_next);
-        if (!results_finite) return reject(Status::StepOverflow, u_out);
+        VecX error;
+        DPC_UNROLL
+        for (int r = 0; r < NX; ++r) error(r) = chi(r) - x_ref(r);
+        Scalar feedback[NU];
+        mat_vec(c.K, error, feedback);
+        VecU u, net_input, horizon_input;
+        DPC_UNROLL
+        for (int i = 0; i < NU; ++i) {
+            Scalar v = (-feedback[i] - Dhat(i)) - c.trim(i);
+            if (u_ff != nullptr) v += (*u_ff)(i);
+            v = v < c.u_min(i) ? c.u_min(i) : v;
+            v = v > c.u_max(i) ? c.u_max(i) : v;
+            u(i) = v;
+            net_input(i) = v + c.trim(i);
+            horizon_input(i) = c.mode == Mode::Proposed ? net_input(i) + Dhat(i) : net_input(i);
+        }
+        probe += nonfinite_probe(u) + nonfinite_probe(xp) + nonfinite_probe(chi) + nonfinite_probe(horizon_input) +
+                 nonfinite_probe(observer_next.z);
+        if (!(probe == Scalar(0))) return reject(Status::StepOverflow, u_out);
 
         // (3f) commit.
         State &w = state_;
         w.observer = observer_next;
-        w.predictor = predictor_next;
+        if (c.mode == Mode::Proposed) w.predictor_current = predictor_next;
         w.net_input.push(net_input);
         w.horizon_input.push(horizon_input);
         w.predictions.push(xp);
-        const std::uint32_t steps = w.last.steps;
-        w.last = Telemetry{dhat, Dhat, chi, xp, u, steps + (steps != UINT32_MAX ? 1u : 0u)};
+        Recorded &t = w.last;
+        t.dhat = dhat;
+        t.dpred = Dhat;
+        t.chi = chi;
+        t.u = u;
+        t.steps += t.steps != UINT32_MAX ? 1u : 0u;
         u_out = u;
         return Status::Ok;
     }
@@ -157,7 +194,11 @@ public:
         return c.initialized ? VecU((VecU::Zero() - c.trim).cwiseMax(c.u_min).cwiseMin(c.u_max)) : VecU::Zero();
     }
 
-    const Telemetry &telemetry() const { return state_.last; }
+    /// What the last accepted step computed (xp(k) is read back from its history).
+    Telemetry telemetry() const {
+        const Recorded &r = state_.last;
+        return Telemetry{r.dhat, r.dpred, r.chi, state_.predictions.newest(0), r.u, r.steps};
+    }
     bool initialized() const { return constants_.initialized; }
     Mode mode() const { return constants_.mode; }
     int delay_steps() const { return constants_.h; }
@@ -177,13 +218,21 @@ private:
         Predictor predictor;
         Horizon horizon;
     };
+    /// Telemetry as kept: everything but xp(k), which is the newest entry of its history.
+    struct Recorded {
+        VecU dhat, dpred;
+        VecX chi;
+        VecU u;
+        std::uint32_t steps;
+    };
     struct State {
         typename Observer::State observer;
-        typename Predictor::State predictor;
+        typename Predictor::State predictor[2];  ///< current and spare, see step()
+        unsigned predictor_current;
         RingBuffer<VecU, Capacity> net_input;      ///< u(j) + M_d, j = k-1, k-2, ...
         RingBuffer<VecU, Capacity> horizon_input;  ///< w(j) = u(j) + M_d + Dhat(j) (Dhat only in proposed)
         RingBuffer<VecX, Capacity> predictions;    ///< xp(j)
-        Telemetry last;
+        Recorded last;
     };
 
     Status reject(Status why, VecU &u_out) const {

@@ -5,7 +5,10 @@
 #pragma once
 
 #include "dpc/dims.hpp"
+#include "dpc/compiler.hpp"
+#include "dpc/horizon_kernel.hpp"
 #include "dpc/ring_buffer.hpp"
+#include "dpc/small_linalg.hpp"
 
 namespace dpc {
 
@@ -39,14 +42,15 @@ public:
 
     /// xp = A^h x + sum_{i<h} A^i B w(k-1-i), where `horizon_inputs.newest(i)` is w(k-1-i).
     /// Real-time: h table products, walked as at most two contiguous runs.
-    VecX predict(const VecX &x, const InputHistory &horizon_inputs) const {
-        VecX xp = A_h_ * x;
+    template <typename StateVec>
+    DPC_ALWAYS_INLINE void predict(const StateVec &x, const InputHistory &horizon_inputs, VecX &xp) const {
+        Scalar acc[NX];
+        mat_vec(A_h_, x, acc);
         const typename InputHistory::Window w = horizon_inputs.window(h_);
-        const MatXU *A_i_B = table_;
-        for (int n = 0; n < w.first_count; ++n) xp.noalias() += A_i_B[n] * w.first[n];
-        A_i_B += w.first_count;
-        for (int n = 0; n < w.second_count; ++n) xp.noalias() += A_i_B[n] * w.second[n];
-        return xp;
+        horizon_accumulate(acc, table_, w.first, w.first_count);
+        horizon_accumulate(acc, table_ + w.first_count, w.second, w.second_count);
+        DPC_UNROLL
+        for (int r = 0; r < NX; ++r) xp(r) = acc[r];
     }
 
     int delay_steps() const { return h_; }

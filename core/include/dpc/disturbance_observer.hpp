@@ -8,7 +8,9 @@
 // rejected step can leave the state untouched.
 #pragma once
 
+#include "dpc/compiler.hpp"
 #include "dpc/dims.hpp"
+#include "dpc/small_linalg.hpp"
 
 namespace dpc {
 
@@ -41,11 +43,22 @@ public:
     /// Estimate dhat(k) and the state for k+1 from the state at k.
     /// `net_input_delayed` is u(k-h) + M_d, the input acting on the plant at k.
     /// Real-time: NU*(2*NX + NU) multiply-adds, branch-free (the first sample is a 0/1 weight).
-    void update(const State &s, const VecX &x, const VecU &net_input_delayed, VecU &dhat, State &next) const {
-        const VecU Lx = L_ * x;
-        const VecU z = s.z + s.first_sample * Lx;  // s.z is zero at the first sample
-        dhat = Lx - z;
-        next.z = z + L_A_minus_I_ * x + L_B_ * (net_input_delayed + dhat);
+    template <typename StateVec>
+    DPC_ALWAYS_INLINE void update(const State &s, const StateVec &x, const VecU &net_input_delayed, VecU &dhat,
+                                  State &next) const {
+        Scalar Lx[NU], LAx[NU], z[NU], LBc[NU];
+        mat_vec(L_, x, Lx);
+        mat_vec(L_A_minus_I_, x, LAx);
+        VecU corrected;  // u(k-h) + M_d + dhat(k)
+        DPC_UNROLL
+        for (int i = 0; i < NU; ++i) {
+            z[i] = s.z(i) + s.first_sample * Lx[i];  // s.z is zero at the first sample: z(0) = L x(0)
+            dhat(i) = Lx[i] - z[i];
+            corrected(i) = net_input_delayed(i) + dhat(i);
+        }
+        mat_vec(L_B_, corrected, LBc);
+        DPC_UNROLL
+        for (int i = 0; i < NU; ++i) next.z(i) = (z[i] + LAx[i]) + LBc[i];
         next.first_sample = Scalar(0);
     }
 

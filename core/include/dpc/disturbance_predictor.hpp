@@ -12,6 +12,7 @@
 // depend on the configuration.
 #pragma once
 
+#include "dpc/compiler.hpp"
 #include "dpc/dims.hpp"
 
 namespace dpc {
@@ -56,18 +57,22 @@ public:
     }
 
     /// Prediction Dhat(k) = dhat(k+h|k) and the state for k+1. Real-time: fixed cost.
-    void update(const State &xihat, const VecU &xi, VecU &prediction, State &xihat_next) const {
-        const VecU innovation = xi - xihat.col(0);
-        State delta;  // xihat(k+1) - xihat(k)
-        prediction = xi;
-        for (int j = 0; j < kTerms; ++j) {
-            delta.col(j) = gain_T_(j) * innovation;
-            if (j + 1 < kTerms) delta.col(j) += T_ * xihat.col(j + 1);
-            // Summed in order j = 0, 1, ... (not as an Eigen product, whose reduction tree
-            // depends on the length), so padded terms add exact zeros at the end.
-            prediction += horizon_(j) * delta.col(j);
+    /// The terms j = 0, 1, ... are summed in that order, so padded terms add exact zeros
+    /// at the end and a padded predictor gives the bits of an unpadded one.
+    DPC_ALWAYS_INLINE void update(const State &xihat, const VecU &xi, VecU &prediction, State &xihat_next) const {
+        DPC_UNROLL
+        for (int i = 0; i < NU; ++i) {
+            const Scalar innovation = xi(i) - xihat(i, 0);
+            Scalar predicted = xi(i);
+            DPC_UNROLL
+            for (int j = 0; j < kTerms; ++j) {
+                Scalar delta = gain_T_(j) * innovation;  // xihat_j(k+1) - xihat_j(k)
+                if (j + 1 < kTerms) delta += T_ * xihat(i, j + 1);
+                predicted += horizon_(j) * delta;
+                xihat_next(i, j) = xihat(i, j) + delta;
+            }
+            prediction(i) = predicted;
         }
-        xihat_next = xihat + delta;
     }
 
     const Coeffs &gains_times_T() const { return gain_T_; }       ///< a_j T (zero above r)

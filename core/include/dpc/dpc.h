@@ -163,8 +163,11 @@ void dpc_reset(dpc_t *self);
  *    x_ref  x_d(k+h), the desired state h samples ahead (x_d(k) in DPC_MODE_NONE).
  *    u_ff   optional feedforward added before saturation (NULL for none).
  *    u_out  the command to apply now, trim included.
- *  On DPC_OK the controller has advanced one sample. On any error it has NOT advanced
- *  (its state is bit-for-bit unchanged) and u_out, if not NULL, holds the safe command:
+ *  On DPC_OK the controller has advanced one sample. On any error it has NOT advanced:
+ *  a step rejected for its arguments (NULL, NaN/Inf) writes no byte of *self, and one
+ *  rejected for DPC_ERR_STEP_OVERFLOW writes only scratch space, so that every later step
+ *  computes bit for bit what it would have without the rejected call. u_out, if not
+ *  NULL, holds the safe command:
  *    - DPC_ERR_NULL_POINTER (self, x or x_ref NULL) with self initialized, and
  *      DPC_ERR_NONFINITE_STATE, _REFERENCE, _FEEDFORWARD, DPC_ERR_STEP_OVERFLOW:
  *      the trim hold -Md clamped to [u_min, u_max] (zero net moment as modelled);

@@ -16,9 +16,17 @@ dpc_set_warnings(board_mps2)
 
 target_link_options(board_mps2 INTERFACE
   "LINKER:-T,${MPS2_LINKER_SCRIPT}"
-  "LINKER:--defsym=__stack_size=${MPS2_STACK_SIZE}"
-  # The heap ban: with no __wrap_* defined anywhere, any malloc/free/calloc/realloc call
-  # (Eigen dynamic sizes, operator new, newlib internals) fails the link. _malloc_r and
-  # friends are not caught here; the nm check of every image is.
-  "LINKER:--wrap=malloc,--wrap=free,--wrap=calloc,--wrap=realloc")
+  "LINKER:--defsym=__stack_size=${MPS2_STACK_SIZE}")
+
+# The heap ban, linked into every image but the benchmark's dynamic-Eigen baseline: with
+# no __wrap_* defined anywhere, any malloc/free/calloc/realloc call (Eigen dynamic sizes,
+# operator new, newlib internals) fails the link. _malloc_r and friends are not caught
+# here; the nm check of every image is.
+add_library(mps2_heap_ban INTERFACE)
+target_link_options(mps2_heap_ban INTERFACE "LINKER:--wrap=malloc,--wrap=free,--wrap=calloc,--wrap=realloc")
+
+# A heap for benchmark baselines only: _sbrk over a static arena.
+add_library(mps2_bench_heap OBJECT bench_heap.c)
+target_link_libraries(mps2_bench_heap PRIVATE hal_api)
+dpc_set_warnings(mps2_bench_heap)
 set_property(TARGET board_mps2 APPEND PROPERTY INTERFACE_LINK_DEPENDS "${MPS2_LINKER_SCRIPT}")

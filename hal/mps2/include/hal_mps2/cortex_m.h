@@ -20,6 +20,7 @@
 #define CM_SCB_CPACR CM_REG(0xE000ED88u) /* coprocessor access control */
 
 #define CM_ICSR_PENDSTSET (1u << 26)      /* SysTick exception is pending */
+#define CM_ICSR_PENDSTCLR (1u << 25)      /* clears a pending SysTick exception */
 #define CM_CCR_DIV_0_TRP (1u << 4)        /* integer divide by zero faults */
 #define CM_SHCSR_MEMFAULTENA (1u << 16)   /* MemManage handler instead of HardFault */
 #define CM_SHCSR_BUSFAULTENA (1u << 17)   /* BusFault handler instead of HardFault */

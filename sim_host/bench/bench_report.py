@@ -1,0 +1,347 @@
+#!/usr/bin/env python3
+"""Collects the raw outputs of run_bench.sh into out/bench/bench.json, bench.md and
+scaling.png, and states each performance target against what was measured.
+
+    bench_report.py OUT_DIR [--quick]
+"""
+import json
+import math
+import os
+import re
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+MODES = ["proposed", "dob-hold", "corrected", "classic", "none"]
+BOARDS = {"m7": "Cortex-M7 (mps2-an500)", "m4": "Cortex-M4 (mps2-an386)"}
+NX, NU = 6, 3
+
+
+# ---------------------------------------------------------------------------- parsing
+def parse_target(path):
+    """The bench image's lines: mode, baseline, scale, stack, sizeof."""
+    result = {"modes": {}, "baselines": {}, "scale": [], "sizeof": {}, "stack": None, "selfcheck": False}
+    if not os.path.exists(path):
+        return None
+    for line in open(path):
+        w = line.split()
+        if not w:
+            continue
+        kv = {w[i]: w[i + 1] for i in range(len(w) - 1)}
+        if w[0] == "selfcheck":
+            result["selfcheck"] = w[1] == "ok"
+        elif w[0] == "bench":
+            result["sizeof_dpc_t"] = int(kv["sizeof_dpc_t"])
+            result["opt"] = kv["opt"]
+        elif w[0] == "mode":
+            result["modes"][w[1]] = {k: float(kv[k]) for k in ("steps", "accepted", "rejected", "min", "median", "max",
+                                                                "mean")}
+        elif w[0] == "baseline":
+            result["baselines"][w[1]] = {k: float(kv[k]) for k in ("steps", "min", "median", "max", "mean")}
+        elif w[0] == "scale":
+            entry = {"mode": w[1], "r": int(kv["r"]), "h": int(kv["h"])}
+            if "invalid" in w:
+                entry["valid"] = False
+            else:
+                entry.update(valid=True, min=int(kv["min"]), max=int(kv["max"]), ok=w[-1] == "ok")
+            result["scale"].append(entry)
+        elif w[0] == "stack":
+            result["stack"] = int(kv["bytes"])
+        elif w[0] == "sizeof":
+            m = re.match(r"sizeof capacity\s+(\d+) order4_bytes (\d+) order2_bytes (\d+)", line.strip())
+            result["sizeof"][int(m.group(1))] = {"order4": int(m.group(2)), "order2": int(m.group(3))}
+    return result
+
+
+def parse_size(path):
+    """arm-none-eabi-size -t: the TOTALS line (text, data, bss) of an archive."""
+    if not os.path.exists(path):
+        return None
+    for line in open(path):
+        if "(TOTALS)" in line:
+            text, data, bss = (int(v) for v in line.split()[:3])
+            return {"text": text, "data": data, "bss": bss}
+    return None
+
+
+def parse_step_symbols(path):
+    """nm -S sizes of dpc_step and Controller::step in the -O2 and -Os archives (in order)."""
+    if not os.path.exists(path):
+        return []
+    sizes = []
+    for line in open(path):
+        w = line.split()
+        sizes.append({"size": int(w[1], 16), "symbol": " ".join(w[3:])[:60]})
+    return sizes
+
+
+def stack_from_callgraph(ci_path, su_path, root="dpc_step"):
+    """Worst-case stack from root along GCC's call graph (.ci, VCG) with frame sizes."""
+    if not os.path.exists(ci_path):
+        return None
+    text = open(ci_path).read()
+    frames, edges = {}, {}
+    for m in re.finditer(r'node: \{ title: "([^"]+)" label: "([^"]*)"', text):
+        title, label = m.group(1), m.group(2)
+        b = re.search(r"(\d+) bytes \((static|dynamic[^)]*)\)", label)
+        frames[title] = int(b.group(1)) if b else 0
+    for m in re.finditer(r'edge: \{ sourcename: "([^"]+)" targetname: "([^"]+)"', text):
+        edges.setdefault(m.group(1), []).append(m.group(2))
+
+    def worst(node, seen):
+        if node in seen:
+            return frames.get(node, 0)
+        seen = seen | {node}
+        return frames.get(node, 0) + max([worst(c, seen) for c in edges.get(node, [])] + [0])
+
+    path = [root]
+    node = root
+    while edges.get(node):
+        node = max(edges[node], key=lambda c: worst(c, {root}))
+        path.append(node)
+    return {"bytes": worst(root, set()), "path": path, "frames": [frames.get(n, 0) for n in path]}
+
+
+# ------------------------------------------------------------------------------ FLOPs
+def flops_per_step(h, r, max_order, mode="proposed"):
+    """Floating-point operations of one step as implemented: a multiply-add counts 2,
+    a multiply or an add 1. 'algorithm': the arithmetic of MODEL.md section 3 at order r;
+    'executed': with the predictor padded to max_order; 'checks': the finiteness probes."""
+    mac = lambda n: 2 * n  # noqa: E731
+    dob = mac(NU * NX) * 2 + mac(NU) + NU + NU + mac(NU * NU) + 2 * NU
+    terms = lambda n: NU * (1 + n * 4 + (n - 1) * 2)  # noqa: E731  innovation, per term, T*xihat
+    predictor = terms(r + 1) if mode == "proposed" else 0
+    padded = terms(max_order + 1) if mode == "proposed" else 0
+    horizon = mac(NX * NX) + h * mac(NX * NU)
+    chi = 3 * NX if mode in ("proposed", "corrected") else 0
+    law = NX + mac(NU * NX) + 2 * NU + NU + (NU if mode == "proposed" else 0)
+    checks = mac(2 * NX + NU + NX + NX + NU + NU + (NU * (max_order + 1) if mode == "proposed" else 0))
+    algorithm = dob + predictor + horizon + chi + law
+    return {"algorithm": algorithm, "executed": algorithm - predictor + padded, "checks": checks}
+
+
+# ----------------------------------------------------------------------------- report
+def slope(points):
+    """Least-squares slope and intercept of (h, instructions)."""
+    n = len(points)
+    mx = sum(p[0] for p in points) / n
+    my = sum(p[1] for p in points) / n
+    sxx = sum((p[0] - mx) ** 2 for p in points)
+    b = sum((p[0] - mx) * (p[1] - my) for p in points) / sxx
+    return b, my - b * mx
+
+
+def verdict(ok):
+    return "**met**" if ok else "**missed**"
+
+
+def main(argv):
+    out = argv[1]
+    quick = "--quick" in argv
+    raw = os.path.join(out, "raw")
+    report = {"quick": quick, "targets": {}, "host": {}, "boards": {}}
+
+    timing_path = os.path.join(raw, "host_timing.json")
+    if os.path.exists(timing_path):
+        report["host"]["timing"] = json.load(open(timing_path))
+    cg = {}
+    cg_path = os.path.join(raw, "host_callgrind.txt")
+    if os.path.exists(cg_path):
+        for line in open(cg_path):
+            impl, n, ir = line.split()
+            cg.setdefault(impl, {})[int(n)] = int(ir)
+    report["host"]["callgrind_instructions_per_step"] = {
+        impl: (v[2000] - v[1000]) / 1000.0 for impl, v in cg.items() if 1000 in v and 2000 in v}
+
+    images = ["bench_quick"] if quick else ["bench_O2", "bench_Os"]
+    for board in BOARDS:
+        b = {}
+        for image in images:
+            parsed = parse_target(os.path.join(raw, "%s_%s.txt" % (board, image)))
+            if parsed:
+                b[parsed["opt"] if not quick else "O2-quick"] = parsed
+        b["size_O2"] = parse_size(os.path.join(raw, "%s_size_O2.txt" % board))
+        b["size_Os"] = parse_size(os.path.join(raw, "%s_size_Os.txt" % board))
+        b["step_symbols"] = parse_step_symbols(os.path.join(raw, "%s_step_symbols.txt" % board))
+        b["stack_static"] = stack_from_callgraph(os.path.join(raw, "%s_dpc.ci" % board), os.path.join(raw, "%s_dpc.su" % board))
+        report["boards"][board] = b
+
+    flops = flops_per_step(30, 2, 4)
+    report["flops_h30_r2"] = flops
+
+    md = []
+    md.append("# dpc performance figures\n")
+    md.append("Produced by `sim_host/bench/run_bench.sh%s`. Instruction counts on the targets are exact"
+              " (QEMU `-icount shift=0`, SysTick, 40 phase-shifted repetitions per step, see"
+              " `firmware/bench/exact_count.h`); they count instructions, not cycles.\n" % (" --quick" if quick else ""))
+
+    main_opt = "O2-quick" if quick else "O2"
+    for board, name in BOARDS.items():
+        b = report["boards"][board]
+        for opt in ([main_opt] if quick else ["O2", "Os"]):
+            t = b.get(opt)
+            if not t:
+                continue
+            md.append("## %s, -%s: instructions per dpc_step over the paper scenario\n" % (name, opt.replace("-quick", " (quick)")))
+            md.append("Self-check of the exact counter: %s. sizeof(dpc_t) = %d B.\n" % ("passed" if t["selfcheck"] else "FAILED", t["sizeof_dpc_t"]))
+            md.append("| mode | steps | min | median | max | mean | max/min |")
+            md.append("|---|---:|---:|---:|---:|---:|---:|")
+            for m in MODES:
+                s = t["modes"].get(m)
+                if s:
+                    note = " (%d rejected: float overflow)" % s["rejected"] if s["rejected"] else ""
+                    md.append("| %s%s | %d | %d | %d | %d | %.1f | %.4f |" % (m, note, s["accepted"], s["min"], s["median"],
+                                                                         s["max"], s["mean"], s["max"] / s["min"]))
+            md.append("")
+            bl = t["baselines"]
+            if bl:
+                ref = bl["dpc-c-api"]["median"]
+                md.append("Baselines, proposed mode, h = 30, same harness (median instructions per step):\n")
+                md.append("| implementation | median | ratio to dpc |")
+                md.append("|---|---:|---:|")
+                for k in ("dpc-c-api", "core-order2", "naive", "dynamic-double", "dynamic-float"):
+                    if k in bl:
+                        md.append("| %s | %d | %.2f |" % (k, bl[k]["median"], bl[k]["median"] / ref))
+                md.append("")
+
+    # Scaling (M7, main opt).
+    m7 = report["boards"]["m7"].get(main_opt)
+    if m7 and m7["scale"]:
+        md.append("## Scaling with the delay h and the predictor order r (Cortex-M7 -O2, proposed mode)\n")
+        hs = sorted({e["h"] for e in m7["scale"]})
+        md.append("| r \\ h | " + " | ".join(str(h) for h in hs) + " | slope per delay step |")
+        md.append("|---|" + "---:|" * (len(hs) + 1))
+        fits = {}
+        for label, mode, r in [("0", "proposed", 0), ("1", "proposed", 1), ("2", "proposed", 2), ("4", "proposed", 4),
+                               ("classic (no predictor)", "classic", 0)]:
+            row, pts = [], []
+            for h in hs:
+                e = next((x for x in m7["scale"] if x["mode"] == mode and x["r"] == r and x["h"] == h), None)
+                if e and e.get("valid"):
+                    row.append("%d" % e["max"] if e["min"] == e["max"] else "%d-%d" % (e["min"], e["max"]))
+                    pts.append((h, e["max"]))
+                else:
+                    row.append("n/a")
+            b, a = slope(pts) if len(pts) >= 2 else (float("nan"), float("nan"))
+            fits[label] = {"slope": b, "intercept": a, "points": pts}
+            md.append("| %s | %s | %.2f |" % (label, " | ".join(row), b))
+        md.append("\nn/a: r <= h - 2 is required (MODEL.md 3b). Each cell is the exact count at k = 0, h-1, h and"
+                  " 2h+2 (min-max when they differ). Slope: least squares over the valid points.\n")
+        report["scaling_fits_m7"] = fits
+        plt.figure(figsize=(8, 5))
+        for label, f in fits.items():
+            if f["points"]:
+                xs, ys = zip(*f["points"])
+                plt.plot(xs, ys, "o-", label="r = %s" % label if label[0].isdigit() else label)
+        plt.xlabel("delay h [samples]")
+        plt.ylabel("instructions per dpc_step (Cortex-M7, -O2)")
+        plt.title("dpc_step cost grows linearly in h")
+        plt.grid(alpha=0.3)
+        plt.legend()
+        plt.tight_layout()
+        plt.savefig(os.path.join(out, "scaling.png"), dpi=120)
+        plt.close()
+
+    # Host.
+    timing = report["host"].get("timing", {}).get("implementations", {})
+    cgi = report["host"]["callgrind_instructions_per_step"]
+    if timing or cgi:
+        md.append("## Host (x86-64, g++ -O3, Release): ns per step and instructions per step\n")
+        md.append("| implementation | ns p50 | ns p99 | callgrind instructions per step | ratio (instructions) | ratio (ns p50) |")
+        md.append("|---|---:|---:|---:|---:|---:|")
+        ref_ns = timing.get("dpc-proposed", {}).get("ns_p50")
+        ref_ir = cgi.get("dpc-proposed")
+        for k in ["dpc-proposed", "dpc-dob-hold", "dpc-corrected", "dpc-classic", "dpc-none", "naive", "dynamic-double",
+                  "dynamic-float"]:
+            t = timing.get(k, {})
+            ir = cgi.get(k)
+            md.append("| %s | %s | %s | %s | %s | %s |" % (
+                k, "%.1f" % t["ns_p50"] if t else "-", "%.1f" % t["ns_p99"] if t else "-", "%.0f" % ir if ir else "-",
+                "%.2f" % (ir / ref_ir) if ir and ref_ir else "-",
+                "%.2f" % (t["ns_p50"] / ref_ns) if t and ref_ns else "-"))
+        md.append("\nns: medians over %s rounds of batched runs (%s steps per batch), all implementations interleaved in one"
+                  " process; the baselines agree with dpc to %s (max relative u difference in closed loop)." % (
+                      report["host"].get("timing", {}).get("implementations", {}) and 5, report["host"].get("timing", {}).get("batch"),
+                      ", ".join("%.1e" % timing[k]["max_rel_u_difference_vs_dpc"] for k in ("naive", "dynamic-double", "dynamic-float") if k in timing)))
+        md.append("")
+
+    # Memory.
+    md.append("## Memory\n")
+    if m7 and m7["sizeof"]:
+        md.append("| capacity (max delay) | sizeof, MaxOrder 4 [B] | sizeof, MaxOrder 2 [B] |")
+        md.append("|---:|---:|---:|")
+        for c, v in sorted(m7["sizeof"].items()):
+            md.append("| %d | %d | %d |" % (c, v["order4"], v["order2"]))
+        md.append("")
+    for board, name in BOARDS.items():
+        b = report["boards"][board]
+        if b["size_O2"]:
+            md.append("%s libdpc.a: -O2 text %d B, data %d, bss %d; -Os text %s B." % (
+                name, b["size_O2"]["text"], b["size_O2"]["data"], b["size_O2"]["bss"],
+                b["size_Os"]["text"] if b["size_Os"] else "?"))
+        if b["step_symbols"]:
+            md.append("  Code of the step (nm): " + "; ".join("%s %d B" % (s["symbol"].split("(")[0], s["size"]) for s in b["step_symbols"]) + ".")
+        t = b.get(main_opt)
+        st = b["stack_static"]
+        md.append("  Stack of dpc_step: painted %s B in QEMU; static (GCC -fstack-usage call graph) %s B along %s.\n" % (
+            t["stack"] if t else "?", st["bytes"] if st else "?", " -> ".join(st["path"]) if st else "?"))
+
+    # FLOPs.
+    if m7:
+        prop = m7["modes"].get("proposed")
+        md.append("## Arithmetic per step (proposed, h = 30, r = 2, C API MaxOrder 4)\n")
+        md.append("FLOPs of MODEL.md section 3: %d (multiply-add = 2); executed with the predictor padded to order 4: %d;"
+                  " finiteness checks: %d more." % (flops["algorithm"], flops["executed"], flops["checks"]))
+        if prop:
+            md.append(" Cortex-M7 -O2: %d instructions, i.e. %.2f instructions per algorithm FLOP, %.2f per executed FLOP"
+                      " (checks included). The horizon loop alone: 22 instructions for 36 FLOPs per delay step.\n" % (
+                          prop["median"], prop["median"] / flops["algorithm"],
+                          prop["median"] / (flops["executed"] + flops["checks"])))
+
+    # Targets.
+    md.append("## Targets\n")
+    rows = []
+    if m7:
+        prop = m7["modes"]["proposed"]["median"]
+        rows.append(("M7 -O2 proposed h=30 r=2 <= 2000 instructions (stretch 1500)", "%d" % prop,
+                     verdict(prop <= 2000) + (" (stretch met)" if prop <= 1500 else " (stretch missed)")))
+        fit = report.get("scaling_fits_m7", {}).get("2")
+        if fit:
+            rows.append(("growth <= 45 instructions per extra delay step (M7)", "%.2f" % fit["slope"], verdict(fit["slope"] <= 45)))
+        worst = max(s["max"] / s["min"] for s in m7["modes"].values() if s["accepted"])
+        rows.append(("max/min over a scenario <= 1.01 (every mode, M7)", "%.4f" % worst, verdict(worst <= 1.01)))
+        bl = m7["baselines"]
+        if bl:
+            rn = bl["naive"]["median"] / bl["dpc-c-api"]["median"]
+            rd = bl["dynamic-double"]["median"] / bl["dpc-c-api"]["median"]
+            rows.append((">= 5x fewer instructions than naive (M7, h=30)", "%.1fx" % rn, verdict(rn >= 5)))
+            rows.append((">= 3x fewer instructions than dynamic Eigen MatrixXd (M7, h=30)", "%.1fx" % rd, verdict(rd >= 3)))
+        if m7["stack"] is not None:
+            rows.append(("stack of dpc_step <= 256 B (M7)", "%d B painted" % m7["stack"], verdict(m7["stack"] <= 256)))
+        if 32 in m7["sizeof"]:
+            s32 = m7["sizeof"][32]["order4"]
+            rows.append(("dpc_t at capacity 32 <= 4 KiB", "%d B (MaxOrder 4), %d B (MaxOrder 2)" % (s32, m7["sizeof"][32]["order2"]),
+                         verdict(s32 <= 4096)))
+    if cgi.get("naive") and cgi.get("dpc-proposed"):
+        rows.append(("host: naive / dpc instructions", "%.1fx" % (cgi["naive"] / cgi["dpc-proposed"]), verdict(cgi["naive"] / cgi["dpc-proposed"] >= 5)))
+        rows.append(("host: dynamic-double / dpc instructions", "%.1fx" % (cgi["dynamic-double"] / cgi["dpc-proposed"]),
+                     verdict(cgi["dynamic-double"] / cgi["dpc-proposed"] >= 3)))
+    md.append("| target | measured | |")
+    md.append("|---|---|---|")
+    for r in rows:
+        md.append("| %s | %s | %s |" % r)
+    report["targets"] = [{"target": r[0], "measured": r[1], "verdict": r[2]} for r in rows]
+
+    with open(os.path.join(out, "bench.json"), "w") as f:
+        json.dump(report, f, indent=2, default=lambda o: None if isinstance(o, float) and math.isnan(o) else o)
+    with open(os.path.join(out, "bench.md"), "w") as f:
+        f.write("\n".join(md) + "\n")
+    print("\n".join(md))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

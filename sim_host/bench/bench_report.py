@@ -33,7 +33,7 @@ def parse_target(path):
         kv = {w[i]: w[i + 1] for i in range(len(w) - 1)}
         if w[0] == "selfcheck":
             result["selfcheck"] = w[1] == "ok"
-        elif w[0] == "bench":
+        elif w[0] == "bench" and len(w) > 1 and w[1] == "board":
             result["sizeof_dpc_t"] = int(kv["sizeof_dpc_t"])
             result["opt"] = kv["opt"]
         elif w[0] == "mode":

@@ -1,8 +1,8 @@
 // The hot loop of a step, acc += sum_n table[n] * inputs[n] over a run of the delay
 // horizon (h iterations per step), in two forms that compute the same bits:
 //
-//  - portable C++: NU input loads, NX*NU table loads and NX*NU multiply-adds per iteration,
-//    the NX sums in registers;
+//  - portable C++: per iteration, NU column updates acc += table[n].col(c) * w(c), which
+//    Eigen vectorizes where the target has SIMD (SSE on x86: 4 + 2 rows);
 //  - Cortex-M4/M7 single precision, NX = 6, NU = 3: the same multiply-adds in the same
 //    order, but the 18 table values and the 3 inputs arrive by two VLDM block loads, so an
 //    iteration is 22 instructions instead of 43. Used where the compiler fuses a*b + c
@@ -24,20 +24,18 @@
 
 namespace dpc {
 
-/// Portable form; column c of table[n] is table[n].data() + c*NX (column-major).
+/// Portable form: for each n and column c (in that order), acc += table[n].col(c) * w(c).
 template <typename Scalar, int NX, int NU>
 DPC_ALWAYS_INLINE void horizon_accumulate_portable(Scalar (&acc)[NX], const Eigen::Matrix<Scalar, NX, NU> *table,
                                                    const Eigen::Matrix<Scalar, NU, 1> *inputs, int count) {
+    Eigen::Matrix<Scalar, NX, 1> a = Eigen::Map<const Eigen::Matrix<Scalar, NX, 1>>(acc);
     for (int n = 0; n < count; ++n) {
-        const Scalar *column = table[n].data();
-        const Scalar *input = inputs[n].data();
+        const Eigen::Matrix<Scalar, NX, NU> &T = table[n];
+        const Eigen::Matrix<Scalar, NU, 1> &w = inputs[n];
         DPC_UNROLL
-        for (int c = 0; c < NU; ++c) {
-            const Scalar wc = input[c];
-            DPC_UNROLL
-            for (int r = 0; r < NX; ++r) acc[r] += column[c * NX + r] * wc;
-        }
+        for (int c = 0; c < NU; ++c) a += T.col(c) * w(c);
     }
+    for (int r = 0; r < NX; ++r) acc[r] = a(r);
 }
 
 #if DPC_ARMV7EM_SP_KERNEL

@@ -12,6 +12,7 @@ add_executable(dpc_tests
   test_c_api.cpp
   test_sim.cpp
   test_scenario.cpp
+  test_reference_model.cpp
   c_api_from_c.c)
 target_include_directories(dpc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dpc_tests PRIVATE dpc::dpc dpc::core dpc_simlib doctest::doctest)
@@ -28,3 +29,13 @@ add_test(NAME no_malloc COMMAND dpc_no_malloc_tests)
 
 # The command line contract of dpc_sim.
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.cmake)
+
+# The opaque storage size formula holds at the edges of the build options (1..65535, 0..16).
+get_target_property(_eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+list(GET _eigen_includes 0 _eigen_include)
+add_test(NAME storage_formula_extremes
+         COMMAND "${CMAKE_COMMAND}" "-DCXX=${CMAKE_CXX_COMPILER}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                 "-DEIGEN=${_eigen_include}" "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/storage_formula"
+                 "-DCASES=1:0|1:16|3:7|64:4|65535:16"
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/storage/check_storage_formula.cmake")
+set_tests_properties(storage_formula_extremes PROPERTIES TIMEOUT 600)

@@ -10,7 +10,9 @@
 #include <string>
 
 #include "c_api_from_c.h"
+#include "dpc/discretize.hpp"
 #include "dpc/dpc.h"
+#include "dpc/heli_model.hpp"
 
 namespace {
 
@@ -144,6 +146,28 @@ TEST_CASE("dpc_init rejects each invalid configuration with its own status") {
               }
               c.delay_steps = DPC_MAX_DELAY;
           }) == (DPC_MAX_DELAY >= 56 ? DPC_ERR_PRECOMPUTE_OVERFLOW : DPC_OK));
+    // The horizon sum of dob-hold overflows although every A^i B is finite.
+    CHECK(init_with([](dpc_config_t &c) {
+              std::memset(c.A, 0, sizeof c.A);
+              std::memset(c.B, 0, sizeof c.B);
+              std::memset(c.K, 0, sizeof c.K);
+              std::memset(c.L, 0, sizeof c.L);
+              for (int i = 0; i < 3; ++i) {
+                  c.A[i * 6 + i] = 1;
+                  c.A[(i + 3) * 6 + i + 3] = 0.5f;
+                  c.B[i * 3 + i] = 1e37f;
+                  c.K[i * 6 + i] = 5e-38f;
+                  c.L[i * 6 + i] = 5e-38f;
+              }
+              c.delay_steps = DPC_MAX_DELAY;
+              c.mode = DPC_MODE_DOB_HOLD;
+          }) == (DPC_MAX_DELAY >= 35 ? DPC_ERR_PRECOMPUTE_OVERFLOW : DPC_OK));
+    // The predictor's C_p = T^j C(h, j+1) overflows for an absurd sample period.
+    CHECK(init_with([](dpc_config_t &c) {
+              c.T = 1e10f;
+              c.omega0 = 1e-10f;
+              c.predictor_order = 4;
+          }) != DPC_OK);
     CHECK(dpc_init(nullptr, nullptr) == DPC_ERR_NULL_POINTER);
     auto s = fresh_storage(0);
     CHECK(dpc_init(s.get(), nullptr) == DPC_ERR_NULL_POINTER);
@@ -231,6 +255,36 @@ TEST_CASE("a step rejected for overflow leaves the controller on exactly its old
     CHECK(std::memcmp(&ta, &tb, sizeof ta) == 0);
 }
 
+TEST_CASE("saturation does not hide an overflow of the law: the step is rejected") {
+    dpc_config_t cfg = paper();
+    for (int i = 0; i < 3; ++i) {
+        cfg.u_min[i] = -10;
+        cfg.u_max[i] = 10;
+    }
+    auto ctl = running(cfg);
+    const float x[6] = {0, 0, 0, 0, 0, 0};
+    const float x_ref[6] = {0, -3.4e38f, 0, 0, -3.4e38f, 0};  // 0.7 e + 0.8 e overflows
+    float u[3];
+    CHECK(dpc_step(ctl.get(), x, x_ref, nullptr, u) == DPC_ERR_STEP_OVERFLOW);
+}
+
+TEST_CASE("mode none is not rejected for the prediction it does not make") {
+    // None has no prediction (MODEL.md section 4): a state whose xp would overflow float
+    // but whose command does not is an accepted step, with xp reported as 0.
+    dpc_config_t cfg = paper();
+    cfg.mode = DPC_MODE_NONE;
+    auto ctl = running(cfg);
+    const float x[6] = {3e38f, 0, 0, 3e38f, 0, 0};  // u = -1.8e38 is finite, xp(phi) = 3.46e38 is not
+    float u[3];
+    CHECK(dpc_step(ctl.get(), x, kRef, nullptr, u) == DPC_OK);
+    dpc_telemetry_t t;
+    REQUIRE(dpc_telemetry(ctl.get(), &t) == DPC_OK);
+    for (float v : t.xp) CHECK(v == 0.0f);
+    cfg.mode = DPC_MODE_CLASSIC;  // classic predicts, and overflows on the same state
+    auto classic = running(cfg);
+    CHECK(dpc_step(classic.get(), x, kRef, nullptr, u) == DPC_ERR_STEP_OVERFLOW);
+}
+
 TEST_CASE("NULL and uninitialized controllers get zeros and their own status") {
     float u[3] = {7, 7, 7};
     CHECK(dpc_step(nullptr, kX, kRef, nullptr, u) == DPC_ERR_NULL_POINTER);
@@ -285,10 +339,21 @@ TEST_CASE("dpc_heli_model: paper model, ZOH option, and every error leaves the o
     const dpc_config_t c = paper();
     CHECK(std::memcmp(A, c.A, sizeof A) == 0);
     CHECK(std::memcmp(B, c.B, sizeof B) == 0);
+    // ZOH in float against the double-precision core's exact discretization.
     float Az[36], Bz[18], Mz[3];
     REQUIRE(dpc_heli_model(&p, 0.01f, 1, Az, Bz, Mz) == DPC_OK);
-    CHECK(Az[3 * 6 + 3] == doctest::Approx(std::exp(-0.0513421)).epsilon(1e-3));  // ZOH differs from Euler at O(T^2)
-    CHECK(Az[3 * 6 + 3] != A[3 * 6 + 3]);
+    Eigen::Matrix<double, 6, 6> A_c, A_zoh;
+    Eigen::Matrix<double, 6, 3> B_c, B_zoh;
+    REQUIRE(dpc::continuous_heli_model(dpc::paper_heli_params<double>(), A_c, B_c) == dpc::Status::Ok);
+    REQUIRE(dpc::discretize<double, 6, 3>(A_c, B_c, 0.01, dpc::Discretization::ZeroOrderHold, A_zoh, B_zoh) ==
+            dpc::Status::Ok);
+    double worst = 0;
+    for (int i = 0; i < 6; ++i) {
+        for (int j = 0; j < 6; ++j) worst = std::max(worst, std::fabs(static_cast<double>(Az[i * 6 + j]) - A_zoh(i, j)));
+        for (int j = 0; j < 3; ++j) worst = std::max(worst, std::fabs(static_cast<double>(Bz[i * 3 + j]) - B_zoh(i, j)));
+    }
+    CHECK(worst <= 1e-6);                      // float rounding of entries of size <= 1
+    CHECK(Az[3 * 6 + 3] != A[3 * 6 + 3]);      // and it is not the Euler model
 
     float sentinel[36];
     std::memset(sentinel, 0x5A, sizeof sentinel);
@@ -305,6 +370,20 @@ TEST_CASE("dpc_heli_model: paper model, ZOH option, and every error leaves the o
     bad = p;
     bad.gamma_beta = NAN;
     CHECK(dpc_heli_model(&bad, 0.01f, 1, A, B, Md) == DPC_ERR_MODEL_PARAMS);
+    // Parameters that are finite but whose model overflows float, or a sample period
+    // that overflows the discretization: a documented error, nothing written.
+    bad = p;
+    bad.mass = 1e38f;  // kappa = Inf
+    CHECK(dpc_heli_model(&bad, 0.01f, 0, A, B, Md) == DPC_ERR_MODEL_PARAMS);
+    bad = p;
+    bad.Ixx = 1e-38f;
+    bad.Ixz = 0;  // I_H^-1 overflows
+    CHECK(dpc_heli_model(&bad, 0.01f, 0, A, B, Md) == DPC_ERR_MODEL_PARAMS);
+    bad = p;
+    bad.C_mr = 3e38f;
+    bad.l_T = 0.5f;  // Md = Inf
+    CHECK(dpc_heli_model(&bad, 0.01f, 0, A, B, Md) == DPC_ERR_MODEL_PARAMS);
+    CHECK(dpc_heli_model(&p, 1e38f, 0, A, B, Md) == DPC_ERR_PRECOMPUTE_OVERFLOW);
     CHECK(std::memcmp(A, sentinel, sizeof A) == 0);
     dpc_heli_params_paper(nullptr);
 }
@@ -321,7 +400,8 @@ TEST_CASE("dpc_delay_steps: whole multiples only") {
     CHECK(dpc_delay_steps(0.0f, 0.01f, &h) == DPC_ERR_DELAY_RANGE);
     CHECK(dpc_delay_steps(-0.3f, 0.01f, &h) == DPC_ERR_DELAY_RANGE);
     CHECK(dpc_delay_steps(NAN, 0.01f, &h) == DPC_ERR_DELAY_RANGE);
-    CHECK(dpc_delay_steps(0.004f, 0.01f, &h) == DPC_ERR_DELAY_NOT_WHOLE);
+    CHECK(dpc_delay_steps(0.004f, 0.01f, &h) == DPC_ERR_DELAY_RANGE);  // under half a sample: rounds to 0
+    CHECK(dpc_delay_steps(0.015f, 0.01f, &h) == DPC_ERR_DELAY_NOT_WHOLE);
     CHECK(dpc_delay_steps(1000.0f, 0.01f, &h) == DPC_ERR_DELAY_RANGE);  // 100000 samples > uint16
     CHECK(h == 7);
     CHECK(dpc_delay_steps(0.3f, 0.01f, nullptr) == DPC_ERR_NULL_POINTER);

@@ -4,9 +4,11 @@
 // input limits binding and with the ring buffers wrapping (capacity == h).
 #include <doctest/doctest.h>
 
+#include <string>
 #include <vector>
 
 #include "discrete_plant.hpp"
+#include "dpc/feedforward.hpp"
 #include "paper_scenario.hpp"
 #include "support/paper_fixture.hpp"
 
@@ -79,8 +81,8 @@ void check_mode_against_recomputation(Mode mode, bool saturate) {
         // Dhat as the mode defines it.
         if (mode == Mode::DobHold) CHECK(r.Dhat == r.dhat);
         if (mode == Mode::Classic || mode == Mode::Corrected || mode == Mode::None) CHECK(r.Dhat.isZero(0));
-        // xp(k)
-        const VecX xp = rollout(p, rec, k, mode == Mode::DobHold ? &r.dhat : nullptr);
+        // xp(k); mode None predicts nothing and reports 0
+        const VecX xp = mode == Mode::None ? VecX::Zero() : rollout(p, rec, k, mode == Mode::DobHold ? &r.dhat : nullptr);
         worst_xp = std::max(worst_xp, max_abs_diff(r.xp, xp) / (1 + xp.cwiseAbs().maxCoeff()));
         // chi(k)
         VecX chi = r.xp;
@@ -104,14 +106,16 @@ void check_mode_against_recomputation(Mode mode, bool saturate) {
 
 TEST_CASE("each mode's step equals the direct recomputation from MODEL.md, unsaturated") {
     for (Mode m : {Mode::Proposed, Mode::DobHold, Mode::Corrected, Mode::Classic, Mode::None}) {
-        CAPTURE(mode_name(m));
+        const std::string mode = mode_name(m);
+        CAPTURE(mode);
         check_mode_against_recomputation<64>(m, false);
     }
 }
 
 TEST_CASE("each mode's step equals the direct recomputation with saturation binding and rings at capacity h") {
     for (Mode m : {Mode::Proposed, Mode::DobHold, Mode::Corrected, Mode::Classic, Mode::None}) {
-        CAPTURE(mode_name(m));
+        const std::string mode = mode_name(m);
+        CAPTURE(mode);
         check_mode_against_recomputation<30>(m, true);  // capacity == h: every push wraps
     }
 }
@@ -204,6 +208,41 @@ TEST_CASE("reset returns the controller to sample 0: the same run repeats bit fo
     CHECK(ctl.telemetry().steps == 0);
     const std::vector<Record> second = run_loop(ctl, p, 200);
     for (size_t k = 0; k < first.size(); ++k) REQUIRE(first[k].u == second[k].u);
+}
+
+TEST_CASE("with feedforward of a model-consistent reference, classic tracks it exactly once transients decay") {
+    // x_d(k+1) = A x_d(k) + B u_d(k): then u_ff(k+h) = B^+ (x_d(k+h+1) - A x_d(k+h)) = u_d(k+h),
+    // and with d = 0 the error obeys e(k+1) = (A - B K) e(k) -> 0. Without feedforward it
+    // does not: the fixture needs the right sample of the feedforward (k + h, not k).
+    const ParamsD p = paper_params(Mode::Classic);
+    ReferenceFeedforward<double, 6, 3> ff;
+    REQUIRE(ff.configure(p.A, p.B));
+    CHECK(max_abs_diff(Eigen::Matrix3d::Identity(), Eigen::Matrix3d(ff.B_pinv() * p.B)) <= 1e-12);
+    std::vector<VecX> xd{VecX::Zero()};
+    for (long k = 0; k < 20000; ++k) {
+        const VecU u_d(0.002 * std::sin(0.01 * k), 0.001 * std::cos(0.013 * k), 0.05 * std::sin(0.007 * k));
+        xd.push_back(p.A * xd.back() + p.B * u_d);
+    }
+    for (bool feedforward : {true, false}) {
+        ControllerD<> ctl;
+        REQUIRE(ctl.init(p) == Status::Ok);
+        sim::DiscretePlant<double, 64> plant;
+        plant.configure(p.A, p.B, p.trim_input, p.delay_steps, VecX::Zero());
+        const sim::PaperDisturbance<double> none{p.sample_period_s, 0.0};
+        double late_error = 0;
+        for (long k = 0; k + p.delay_steps + 1 < static_cast<long>(xd.size()); ++k) {
+            const VecX &x_ref = xd[static_cast<size_t>(k + p.delay_steps)];
+            const VecU u_ff = ff.input(xd[static_cast<size_t>(k + p.delay_steps + 1)], x_ref);
+            VecU u;
+            REQUIRE(ctl.step(plant.state(), x_ref, feedforward ? &u_ff : nullptr, u) == Status::Ok);
+            if (k > 15000) late_error = std::max(late_error, max_abs_diff(plant.state(), xd[static_cast<size_t>(k)]));
+            plant.advance(u, none);
+        }
+        if (feedforward)
+            CHECK(late_error <= 1e-9);
+        else
+            CHECK(late_error > 1e-3);
+    }
 }
 
 TEST_CASE("feedforward is added to the law before saturation") {

@@ -42,7 +42,7 @@ TEST_CASE("rotor speed and flap stiffness match MODEL.md for m = 10 kg") {
 TEST_CASE("continuous A_c and B_c lower blocks match MODEL.md to the printed digits") {
     MatXX A_c;
     MatXU B_c;
-    continuous_heli_model(paper_heli_params<double>(), A_c, B_c);
+    REQUIRE(continuous_heli_model(paper_heli_params<double>(), A_c, B_c) == Status::Ok);
     const double A_expected[3][3] = {{-5.13421, -0.20392, 0}, {0.04339, -1.09245, 0}, {-0.17314, -0.00688, 0}};
     const double B_expected[3][3] = {{74.75407, -1.71187, 0.08526}, {0.36425, 15.90602, 0}, {2.52095, -0.05773, 0.52126}};
     for (int i = 0; i < 3; ++i) {
@@ -62,7 +62,7 @@ TEST_CASE("Euler model is exactly I + A_c T, B_c T and the trim is C_mr / l_T") 
     const ParamsD p = paper_params();
     MatXX A_c;
     MatXU B_c;
-    continuous_heli_model(paper_heli_params<double>(), A_c, B_c);
+    REQUIRE(continuous_heli_model(paper_heli_params<double>(), A_c, B_c) == Status::Ok);
     CHECK(max_abs_diff(p.A, MatXX(MatXX::Identity() + A_c * 0.01)) == 0.0);
     CHECK(max_abs_diff(p.B, MatXU(B_c * 0.01)) == 0.0);
     CHECK(p.trim_input(0) == 0.0);
@@ -126,7 +126,7 @@ TEST_CASE("predictor constants: C_p = [30, 4.35, 0.406] and a triple eigenvalue 
 TEST_CASE("zero-order hold equals an independent 40-term series of the ZOH integrals") {
     MatXX A_c;
     MatXU B_c;
-    continuous_heli_model(paper_heli_params<double>(), A_c, B_c);
+    REQUIRE(continuous_heli_model(paper_heli_params<double>(), A_c, B_c) == Status::Ok);
     for (double T : {0.001, 0.01, 0.1, 0.5}) {
         MatXX A;
         MatXU B;
@@ -146,7 +146,7 @@ TEST_CASE("zero-order hold equals an independent 40-term series of the ZOH integ
 TEST_CASE("zero-order hold approaches Euler as T -> 0 with an O(T^2) gap") {
     MatXX A_c;
     MatXU B_c;
-    continuous_heli_model(paper_heli_params<double>(), A_c, B_c);
+    REQUIRE(continuous_heli_model(paper_heli_params<double>(), A_c, B_c) == Status::Ok);
     double previous_gap = 0;
     for (double T : {1e-2, 1e-3, 1e-4}) {
         MatXX Az, Ae;

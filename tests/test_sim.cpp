@@ -112,7 +112,7 @@ TEST_CASE("the continuous plant agrees with the exact ZOH discretization under a
     using dpc::test::VecX;
     MatXX A_c, A;
     MatXU B_c, B;
-    continuous_heli_model(paper_heli_params<double>(), A_c, B_c);
+    REQUIRE(continuous_heli_model(paper_heli_params<double>(), A_c, B_c) == Status::Ok);
     REQUIRE(discretize<double, 6, 3>(A_c, B_c, 0.01, Discretization::ZeroOrderHold, A, B) == Status::Ok);
     const VecU trim = trim_disturbance_input(paper_heli_params<double>());
     ContinuousPlant<double, 64> rk4;
@@ -133,7 +133,26 @@ TEST_CASE("the continuous plant agrees with the exact ZOH discretization under a
     CHECK(worst > 0);  // they are different integrators
 }
 
-TEST_CASE("both plants keep the input for exactly h samples before it acts") {
+TEST_CASE("the continuous plant keeps the input for exactly h samples (0.3 s) before it acts") {
+    using dpc::test::MatXU;
+    using dpc::test::MatXX;
+    using dpc::test::VecU;
+    using dpc::test::VecX;
+    MatXX A_c;
+    MatXU B_c;
+    REQUIRE(continuous_heli_model(paper_heli_params<double>(), A_c, B_c) == Status::Ok);
+    const VecU trim = trim_disturbance_input(paper_heli_params<double>());
+    ContinuousPlant<double, 64> plant;
+    REQUIRE(plant.configure(A_c, B_c, trim, 0.01, 30, VecX::Zero()));
+    const PaperDisturbance<double> none{0.01, 0.0};
+    for (long k = 0; k < 31; ++k) {
+        CHECK(plant.state().isZero(0));
+        plant.advance(k == 0 ? VecU(VecU(0.01, 0, 0) - trim) : VecU(-trim), none);
+    }
+    CHECK(plant.state()(3) > 0.0);  // the kick of u(0) acts over [30 T, 31 T]
+}
+
+TEST_CASE("the discrete plant keeps the input for exactly h samples before it acts") {
     using dpc::test::VecU;
     using dpc::test::VecX;
     const dpc::test::ParamsD p = dpc::test::paper_params();

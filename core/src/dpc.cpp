@@ -115,11 +115,10 @@ dpc_status_t dpc_heli_model(const dpc_heli_params_t *params, float T, int zoh, f
     if (params == nullptr || A == nullptr || B == nullptr || Md == nullptr) return DPC_ERR_NULL_POINTER;
     if (!std::isfinite(T) || !(T > 0.0f)) return DPC_ERR_SAMPLE_PERIOD;
     const dpc::HeliParams<float> p = heli_from(*params);
-    const dpc::Status valid = dpc::validate_heli_params(p);
-    if (!dpc::ok(valid)) return to_c(valid);
     D::MatXX A_c, A_d;
     D::MatXU B_c, B_d;
-    dpc::continuous_heli_model(p, A_c, B_c);
+    const dpc::Status model = dpc::continuous_heli_model(p, A_c, B_c);
+    if (!dpc::ok(model)) return to_c(model);
     const dpc::Status s = dpc::discretize<float, DPC_NX, DPC_NU>(
         A_c, B_c, T, zoh ? dpc::Discretization::ZeroOrderHold : dpc::Discretization::Euler, A_d, B_d);
     if (!dpc::ok(s)) return to_c(s);

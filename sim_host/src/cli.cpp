@@ -18,7 +18,7 @@ const char *const kUsage =
     "figures DIR/fig*.png.\n"
     "\n"
     "  --controller C     controller mode (default proposed)\n"
-    "  --steps N          samples to simulate, 1..100000000 (default 10000)\n"
+    "  --steps N          samples to simulate, 1..1000000 (default 10000; the run is kept in memory)\n"
     "  --precision P      float: the C API (libdpc); double: the C++ core (default float)\n"
     "  --feedforward      add u_ff(k+h) = B^+ (x_d(k+h+1) - A x_d(k+h))\n"
     "  --omega0 W         predictor pole omega0 [rad/s] (default 0.35)\n"
@@ -90,7 +90,7 @@ std::string parse_cli(const std::vector<std::string> &args, CliOptions &out) {
                 return "--controller needs one of proposed, dob-hold, corrected, classic, none";
             have_controller = true;
         } else if (flag == "--steps") {
-            if (!value(v) || !parse_long(v, 1, 100000000L, integer)) return "--steps needs an integer in 1..100000000";
+            if (!value(v) || !parse_long(v, 1, 1000000L, integer)) return "--steps needs an integer in 1..1000000";
             out.sim.steps = integer;
         } else if (flag == "--precision") {
             if (!value(v) || (v != "float" && v != "double")) return "--precision needs float or double";

@@ -1,13 +1,19 @@
 // dpc_sim: the paper's Sec. IV study on the host (see --help).
+#include <spawn.h>
+#include <sys/wait.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <new>
 #include <string>
 #include <vector>
 
 #include "cli.hpp"
 #include "report.hpp"
 #include "simulation.hpp"
+
+extern char **environ;
 
 namespace fs = std::filesystem;
 using namespace dpc::sim;
@@ -49,12 +55,17 @@ int run_one(const SimOptions &o, const fs::path &dir, RunMetrics &metrics) {
     return 0;
 }
 
+/// Runs the plotting script without a shell (no quoting issues with DIR).
 int plot(const fs::path &dir) {
     const char *python = std::getenv("DPC_PYTHON");
-    const std::string cmd = std::string("\"") + (python != nullptr ? python : DPC_PYTHON) + "\" \"" +
-                            DPC_PLOT_SCRIPT + "\" \"" + dir.string() + "\"";
-    if (std::system(cmd.c_str()) != 0) {
-        std::fprintf(stderr, "dpc_sim: error: plotting failed (%s); python3-matplotlib installed?\n", cmd.c_str());
+    std::string interpreter = python != nullptr ? python : DPC_PYTHON, script = DPC_PLOT_SCRIPT, out = dir.string();
+    char *const args[] = {interpreter.data(), script.data(), out.data(), nullptr};
+    pid_t pid = 0;
+    int status = 0;
+    if (posix_spawnp(&pid, interpreter.c_str(), nullptr, nullptr, args, environ) != 0 || waitpid(pid, &status, 0) != pid ||
+        !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        std::fprintf(stderr, "dpc_sim: error: plotting failed (%s %s); python3-matplotlib installed?\n",
+                     interpreter.c_str(), script.c_str());
         return kExitWriteFailed;
     }
     return 0;
@@ -62,7 +73,7 @@ int plot(const fs::path &dir) {
 
 }  // namespace
 
-int main(int argc, char **argv) {
+int run(int argc, char **argv) {
     CliOptions cli;
     const std::string error = parse_cli(std::vector<std::string>(argv + 1, argv + argc), cli);
     if (!error.empty()) {
@@ -93,4 +104,13 @@ int main(int argc, char **argv) {
     }
     std::printf("wrote %s\n", (out / "comparison.md").c_str());
     return cli.plots ? plot(out) : 0;
+}
+
+int main(int argc, char **argv) {
+    try {
+        return run(argc, argv);
+    } catch (const std::bad_alloc &) {
+        std::fprintf(stderr, "dpc_sim: error: out of memory (a run is kept in memory; use fewer --steps)\n");
+        return kExitWriteFailed;
+    }
 }

@@ -149,6 +149,7 @@ bool write_summary_json(const SimResult &r, const RunMetrics &m, const std::stri
                  "  \"init_status\": \"%s\",\n"
                  "  \"stop_status\": \"%s\",\n"
                  "  \"stopped_at\": %ld,\n"
+                 "  \"stop_reason\": \"%s\",\n"
                  "  \"diverged\": %s,\n"
                  "  \"tracking_error_whole_run\": %s,\n"
                  "  \"tracking_error_last_60_percent\": %s,\n"
@@ -160,7 +161,7 @@ bool write_summary_json(const SimResult &r, const RunMetrics &m, const std::stri
                  json_number(o.omega0_rad_s).c_str(), json_number(o.mass_kg).c_str(),
                  json_number(o.plant_mass_kg > 0 ? o.plant_mass_kg : o.mass_kg).c_str(),
                  json_number(o.counter_torque_N_m).c_str(), o.feedforward ? "true" : "false",
-                 status_string(r.init_status), status_string(r.stop_status), r.stopped_at,
+                 status_string(r.init_status), status_string(r.stop_status), r.stopped_at, r.stop_reason,
                  m.diverged ? "true" : "false", json_metrics(m.whole).c_str(), json_metrics(m.last).c_str(),
                  final_state.c_str());
     return out.close();

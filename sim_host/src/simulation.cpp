@@ -121,11 +121,10 @@ public:
     Status configure(const SimOptions &o, double mass_kg, int delay_steps, double T) {
         kind_ = o.plant;
         const HeliParams<double> heli = heli_with(mass_kg, o.counter_torque_N_m);
-        const Status valid = validate_heli_params(heli);
-        if (!ok(valid)) return valid;
         D::MatXX A_c, A;
         D::MatXU B_c, B;
-        continuous_heli_model(heli, A_c, B_c);
+        const Status model = continuous_heli_model(heli, A_c, B_c);
+        if (!ok(model)) return model;
         const D::VecU trim = trim_disturbance_input(heli);
         const D::VecX x0 = D::VecX::Zero();
         disturbance_ = PaperDisturbance<double>{T};
@@ -202,6 +201,7 @@ SimResult run_simulation(const SimOptions &o) {
         if (!ok(s)) {
             r.stop_status = s;
             r.stopped_at = k;
+            r.stop_reason = "the controller rejected the step";
             break;
         }
         const Telemetry t = ctl->telemetry();
@@ -220,6 +220,7 @@ SimResult run_simulation(const SimOptions &o) {
         plant->advance(u);
         if (!all_finite(plant->state())) {
             r.stopped_at = k + 1;
+            r.stop_reason = "the plant state is no longer finite";
             break;
         }
     }

@@ -50,6 +50,7 @@ struct SimResult {
     Status init_status = Status::Ok;  ///< controller configuration result
     Status stop_status = Status::Ok;  ///< first rejected step, if any
     long stopped_at = -1;             ///< sample of the rejected step or non-finite state; -1 if none
+    const char *stop_reason = "";     ///< why the run ended early ("" if it did not)
     std::vector<Sample> samples;
 };
 

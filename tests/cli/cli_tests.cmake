@@ -17,6 +17,7 @@ dpc_cli_test(help 0 --help)
 dpc_cli_test(single_run 0 --steps 200 --out @OUT@)
 dpc_cli_test(double_continuous_feedforward 0 --steps 200 --precision double --plant continuous --feedforward --out @OUT@)
 dpc_cli_test(compare_without_plots 0 --compare --steps 300 --no-plots --out @OUT@)
-set_tests_properties(cli_single_run PROPERTIES ENVIRONMENT "EXPECT_FILES=trajectory.csv;summary.json")
+# |-separated: ctest would split a ;-list into separate environment entries.
+set_tests_properties(cli_single_run PROPERTIES ENVIRONMENT "EXPECT_FILES=trajectory.csv|summary.json|prediction.csv")
 set_tests_properties(cli_compare_without_plots PROPERTIES
-  ENVIRONMENT "EXPECT_FILES=comparison.md;comparison.csv;proposed/trajectory.csv;none/summary.json")
+  ENVIRONMENT "EXPECT_FILES=comparison.md|comparison.csv|proposed/trajectory.csv|none/summary.json|classic/prediction.csv")

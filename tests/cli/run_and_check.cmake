@@ -1,6 +1,6 @@
 # Runs EXE with ARGS (@OUT@ replaced by OUT_DIR), then checks the exit status against
 # EXPECTED_RC, that a failure printed exactly one line on stderr, and that the files
-# named in the environment variable EXPECT_FILES exist under OUT_DIR.
+# named in the environment variable EXPECT_FILES (|-separated) exist under OUT_DIR.
 string(REPLACE "@OUT@" "${OUT_DIR}" args "${ARGS}")
 file(REMOVE_RECURSE "${OUT_DIR}")
 execute_process(COMMAND "${EXE}" ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -14,7 +14,8 @@ if(NOT EXPECTED_RC EQUAL 0)
     message(FATAL_ERROR "expected a one-line error on stderr, got: '${err}'")
   endif()
 endif()
-foreach(f IN LISTS ENV{EXPECT_FILES})
+string(REPLACE "|" ";" expected_files "$ENV{EXPECT_FILES}")
+foreach(f IN LISTS expected_files)
   if(NOT EXISTS "${OUT_DIR}/${f}")
     message(FATAL_ERROR "missing output ${OUT_DIR}/${f}")
   endif()

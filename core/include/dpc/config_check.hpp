@@ -3,13 +3,15 @@
 //
 // Checks run in this order and the first failure is returned:
 //   T, delay range, mode, predictor order, omega0, finiteness of A B K L M_d, input limits,
-//   A - B K Schur, I - L B Schur, finiteness of A^h and every A^i B.
+//   A - B K Schur, I - L B Schur, finiteness of A^h, every A^i B, their sum, L (A - I),
+//   L B and the predictor's coefficients.
 #pragma once
 
 #include <cmath>
 #include <limits>
 
 #include "dpc/controller_params.hpp"
+#include "dpc/disturbance_predictor.hpp"
 #include "dpc/finite.hpp"
 #include "dpc/schur.hpp"
 #include "dpc/status.hpp"
@@ -26,27 +28,29 @@ Status delay_steps_from_seconds(Scalar delay_s, Scalar sample_period_s, int &del
     const Scalar ratio = delay_s / sample_period_s;
     if (!(ratio < Scalar(std::numeric_limits<int>::max()))) return Status::DelayOutOfRange;
     const Scalar nearest = std::round(ratio);
+    if (nearest < Scalar(1)) return Status::DelayOutOfRange;  // shorter than half a sample
     const Scalar eps8 = Scalar(8) * std::numeric_limits<Scalar>::epsilon();
     const Scalar tolerance = (eps8 > Scalar(1e-9) ? eps8 : Scalar(1e-9)) * nearest;
     if (!(std::fabs(ratio - nearest) <= tolerance)) return Status::DelayNotWhole;
-    if (nearest < Scalar(1)) return Status::DelayOutOfRange;
     delay_steps = static_cast<int>(nearest);
     return Status::Ok;
 }
 
-/// Are A^h and A^i B (i < h) all finite? Walks the powers without storing them.
+/// Are A^h, every A^i B (i < h) and their sum all finite? Walks the powers without
+/// storing them, in the order DelayPredictor::configure forms them.
 template <typename Scalar, int NX, int NU>
 bool horizon_powers_finite(const Eigen::Matrix<Scalar, NX, NX> &A, const Eigen::Matrix<Scalar, NX, NU> &B,
                            int delay_steps) {
-    Eigen::Matrix<Scalar, NX, NU> A_i_B = B;
+    Eigen::Matrix<Scalar, NX, NU> A_i_B = B, sum = Eigen::Matrix<Scalar, NX, NU>::Zero();
     Eigen::Matrix<Scalar, NX, NX> A_i = Eigen::Matrix<Scalar, NX, NX>::Identity();
     bool finite = true;
     for (int i = 0; i < delay_steps; ++i) {
         finite &= all_finite(A_i_B);
+        sum += A_i_B;
         A_i_B = (A * A_i_B).eval();
         A_i = (A * A_i).eval();
     }
-    return finite && all_finite(A_i);
+    return finite && all_finite(A_i) && all_finite(sum);
 }
 
 template <typename Scalar, int NU>
@@ -78,6 +82,15 @@ Status check_params(const ControllerParams<Scalar, NX, NU> &p) {
     if (!is_schur_stable<Scalar, NX>(MatXX(p.A - p.B * p.K))) return Status::ClosedLoopNotSchur;
     if (!is_schur_stable<Scalar, NU>(MatUU(MatUU::Identity() - p.L * p.B))) return Status::ObserverNotSchur;
     if (!horizon_powers_finite<Scalar, NX, NU>(p.A, p.B, p.delay_steps)) return Status::PrecomputeOverflow;
+    // The other constants a step multiplies with: the observer's products and the
+    // predictor's a_j T and C_p (huge T or omega0 can overflow them).
+    const Eigen::Matrix<Scalar, NU, NX> L_A_minus_I = p.L * (p.A - MatXX::Identity());
+    const MatUU L_B = p.L * p.B;
+    DisturbancePredictor<Scalar, NU, MaxOrder> predictor;
+    predictor.configure(T, p.delay_steps, p.predictor_order, w0);
+    if (!all_finite(L_A_minus_I) || !all_finite(L_B) || !all_finite(predictor.gains_times_T()) ||
+        !all_finite(predictor.horizon_coefficients()))
+        return Status::PrecomputeOverflow;
     return Status::Ok;
 }
 

@@ -125,8 +125,12 @@ public:
         }
 
         // (3c) xp(k) = A^h x(k) + sum A^i B w(k-1-i); dob-hold holds dhat(k) over the horizon.
+        // Mode None predicts nothing (its xp is reported as 0).
         VecX xp;
-        c.horizon.predict(x, s.horizon_input, xp);
+        if (c.mode == Mode::None)
+            xp.setZero();
+        else
+            c.horizon.predict(x, s.horizon_input, xp);
         if (c.mode == Mode::DobHold) {
             Scalar held[NX];
             mat_vec(c.horizon.horizon_input_sum(), dhat, held);
@@ -159,13 +163,14 @@ public:
         for (int i = 0; i < NU; ++i) {
             Scalar v = (-feedback[i] - Dhat(i)) - c.trim(i);
             if (u_ff != nullptr) v += (*u_ff)(i);
+            probe += Scalar(0) * v;  // an overflow must not hide behind the saturation
             v = v < c.u_min(i) ? c.u_min(i) : v;
             v = v > c.u_max(i) ? c.u_max(i) : v;
             u(i) = v;
             net_input(i) = v + c.trim(i);
             horizon_input(i) = c.mode == Mode::Proposed ? net_input(i) + Dhat(i) : net_input(i);
         }
-        probe += nonfinite_probe(u) + nonfinite_probe(xp) + nonfinite_probe(chi) + nonfinite_probe(horizon_input) +
+        probe += nonfinite_probe(xp) + nonfinite_probe(chi) + nonfinite_probe(horizon_input) +
                  nonfinite_probe(observer_next.z);
         if (!(probe == Scalar(0))) return reject(Status::StepOverflow, u_out);
 

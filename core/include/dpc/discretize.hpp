@@ -45,7 +45,7 @@ Status discretize(const Eigen::Matrix<Scalar, NX, NX> &A_c, const Eigen::Matrix<
     if (method == Discretization::Euler) {
         A = Eigen::Matrix<Scalar, NX, NX>::Identity() + A_c * sample_period_s;
         B = B_c * sample_period_s;
-        return Status::Ok;
+        return all_finite(A) && all_finite(B) ? Status::Ok : Status::PrecomputeOverflow;
     }
     // e^([[A_c, B_c], [0, 0]] T) = [[A, B], [0, I]]: the exact ZOH response over one sample.
     constexpr int NA = NX + NU;

@@ -48,8 +48,7 @@ typedef enum {
     DPC_MODE_NONE = 4       /**< no prediction (diverges with the paper's 0.3 s delay) */
 } dpc_mode_t;
 
-/** Result codes. DPC_OK is 0; every error is negative and names one cause.
- *  Configuration errors (from dpc_init) are listed in the order dpc_init checks them. */
+/** Result codes. DPC_OK is 0; every error is negative and names one cause. */
 typedef enum {
     DPC_OK = 0,
     DPC_ERR_NULL_POINTER = -1,           /**< a required pointer argument is NULL */
@@ -69,7 +68,9 @@ typedef enum {
     DPC_ERR_NONFINITE_STATE = -15,       /**< dpc_step: x holds a NaN/Inf */
     DPC_ERR_NONFINITE_REFERENCE = -16,   /**< dpc_step: x_ref holds a NaN/Inf */
     DPC_ERR_NONFINITE_FEEDFORWARD = -17, /**< dpc_step: u_ff holds a NaN/Inf */
-    DPC_ERR_STEP_OVERFLOW = -18          /**< dpc_step: finite inputs but the arithmetic overflowed */
+    DPC_ERR_STEP_OVERFLOW = -18          /**< dpc_step: finite inputs but the arithmetic overflowed (the
+                                              command before saturation, or a value the step
+                                              stores: prediction, observer or predictor state) */
 } dpc_status_t;
 
 /** A fixed sentence for every status; "unknown status code" for other values. Never NULL. */
@@ -119,20 +120,24 @@ void dpc_heli_params_paper(dpc_heli_params_t *params);
 
 /** Discrete model x(k+1) = A x(k) + B [u(k-h) + Md + d(k)] for sample period T.
  *  zoh = 0: forward Euler (the paper's); zoh != 0: exact zero-order hold.
- *  Errors: DPC_ERR_NULL_POINTER, DPC_ERR_SAMPLE_PERIOD, DPC_ERR_MODEL_PARAMS,
- *  DPC_ERR_PRECOMPUTE_OVERFLOW; on error the outputs are not written. */
+ *  Errors: DPC_ERR_NULL_POINTER; DPC_ERR_SAMPLE_PERIOD; DPC_ERR_MODEL_PARAMS (parameters
+ *  non-finite or non-physical, or a continuous model or Md that overflows float);
+ *  DPC_ERR_PRECOMPUTE_OVERFLOW (the discretization overflows). On error the outputs are
+ *  not written; on DPC_OK every output entry is finite. */
 dpc_status_t dpc_heli_model(const dpc_heli_params_t *params, float T, int zoh, float A[36], float B[18],
                             float Md[3]);
 
 /** h = delay_s / T, which must be whole within float rounding (1e-9 relative in double).
  *  Errors: DPC_ERR_NULL_POINTER, DPC_ERR_SAMPLE_PERIOD, DPC_ERR_DELAY_RANGE (delay_s <= 0,
- *  not finite, or h > 65535), DPC_ERR_DELAY_NOT_WHOLE; on error *delay_steps is not written. */
+ *  not finite, below half a sample, or h > 65535), DPC_ERR_DELAY_NOT_WHOLE; on error
+ *  *delay_steps is not written. */
 dpc_status_t dpc_delay_steps(float delay_s, float T, uint16_t *delay_steps);
 
 /** Bytes of opaque storage for one controller at the built capacity, a multiple of 16:
- *  120 B per delay sample (the A^i B table and three histories) plus the fixed part.
- *  The library checks at compile time that the controller fits with < 256 B to spare. */
-#define DPC_STORAGE_BYTES ((120u * DPC_MAX_DELAY + 20u * (DPC_MAX_ORDER + 1u) + 800u + 15u) / 16u * 16u)
+ *  120 B per delay sample (the A^i B table and three histories), 32 B per predictor term
+ *  (two state buffers and two coefficient vectors) and the fixed part. The library checks
+ *  at compile time that the controller fits with < 256 B to spare. */
+#define DPC_STORAGE_BYTES ((120u * DPC_MAX_DELAY + 32u * (DPC_MAX_ORDER + 1u) + 800u + 15u) / 16u * 16u)
 
 #if defined(__GNUC__) || defined(__clang__)
 #define DPC_STORAGE_ALIGN __attribute__((aligned(16)))
@@ -152,7 +157,10 @@ size_t dpc_storage_size(void);
 /** Validates *cfg in full, then sets the controller up and resets it (u(j) = -Md for j < 0).
  *  On any error the storage is left exactly as it was: a controller that was running keeps
  *  its previous configuration and state; fresh storage stays uninitialized.
- *  Errors: DPC_ERR_NULL_POINTER, then the configuration errors in the order listed above. */
+ *  Errors, the first that applies in this order: DPC_ERR_NULL_POINTER, _SAMPLE_PERIOD,
+ *  _DELAY_RANGE, _MODE, _ORDER_RANGE, _OMEGA0, _NONFINITE_CONFIG, _INPUT_LIMITS,
+ *  _CLOSED_LOOP_UNSTABLE, _OBSERVER_UNSTABLE, _PRECOMPUTE_OVERFLOW (A^h, any A^i B, their
+ *  sum, the predictor coefficients, or the observer's L(A - I) and L B overflow float). */
 dpc_status_t dpc_init(dpc_t *self, const dpc_config_t *cfg);
 
 /** Back to sample 0 with the same configuration. NULL or uninitialized: no effect. */
@@ -182,7 +190,7 @@ typedef struct {
     float dpred[3]; /**< [input units] Dhat(k) as used by the mode: prediction dhat(k+h|k) in
                          PROPOSED, dhat(k) in DOB_HOLD, 0 otherwise */
     float chi[6];   /**< [rad, rad/s] state the feedback acted on */
-    float xp[6];    /**< [rad, rad/s] prediction xp(k) of x(k+h) */
+    float xp[6];    /**< [rad, rad/s] prediction xp(k) of x(k+h); 0 in DPC_MODE_NONE */
     float u[3];     /**< [input units] command u(k), trim included */
     uint32_t steps; /**< accepted steps since init or reset (saturates at UINT32_MAX) */
 } dpc_telemetry_t;

@@ -7,6 +7,7 @@
 #include <Eigen/LU>
 
 #include "dpc/dims.hpp"
+#include "dpc/finite.hpp"
 #include "dpc/status.hpp"
 
 namespace dpc {
@@ -66,11 +67,20 @@ Status validate_heli_params(const HeliParams<Scalar> &p) {
     return Status::Ok;
 }
 
-/// Continuous model x' = A_c x + B_c [u(t - h_c) + M_d + d(t)] (MODEL.md section 1).
-/// Call validate_heli_params first; this function assumes valid parameters.
+/// [input units] the known counter torque as an equivalent tail thrust: M_d = [0, 0, C_mr / l_T].
 template <typename Scalar>
-void continuous_heli_model(const HeliParams<Scalar> &p, typename HeliDims<Scalar>::MatXX &A_c,
-                           typename HeliDims<Scalar>::MatXU &B_c) {
+typename HeliDims<Scalar>::VecU trim_disturbance_input(const HeliParams<Scalar> &p) {
+    return typename HeliDims<Scalar>::VecU(Scalar(0), Scalar(0), p.C_mr / p.l_T);
+}
+
+/// Continuous model x' = A_c x + B_c [u(t - h_c) + M_d + d(t)] (MODEL.md section 1).
+/// BadModelParams (outputs unspecified) for parameters validate_heli_params rejects, or
+/// whose model does not fit the Scalar type (e.g. a near-singular inertia in float).
+template <typename Scalar>
+Status continuous_heli_model(const HeliParams<Scalar> &p, typename HeliDims<Scalar>::MatXX &A_c,
+                             typename HeliDims<Scalar>::MatXU &B_c) {
+    const Status valid = validate_heli_params(p);
+    if (!ok(valid)) return valid;
     using Mat3 = Eigen::Matrix<Scalar, 3, 3>;
     const Scalar Omega = rotor_speed_rad_s(p);
     const Scalar kappa = flap_stiffness_N_m_rad(p);
@@ -95,12 +105,9 @@ void continuous_heli_model(const HeliParams<Scalar> &p, typename HeliDims<Scalar
     A_c.template block<3, 3>(3, 3) = -(kappa / (Omega * g)) * I_H_inv * D;
     B_c.setZero();
     B_c.template block<3, 3>(3, 0) = kappa * I_H_inv * G;
+    return all_finite(A_c) && all_finite(B_c) && all_finite(trim_disturbance_input(p)) ? Status::Ok
+                                                                                         : Status::BadModelParams;
 }
 
-/// [input units] the known counter torque as an equivalent tail thrust: M_d = [0, 0, C_mr / l_T].
-template <typename Scalar>
-typename HeliDims<Scalar>::VecU trim_disturbance_input(const HeliParams<Scalar> &p) {
-    return typename HeliDims<Scalar>::VecU(Scalar(0), Scalar(0), p.C_mr / p.l_T);
-}
 
 }  // namespace dpc

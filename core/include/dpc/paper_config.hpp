@@ -43,11 +43,10 @@ template <typename Scalar>
 Status paper_controller_params(const HeliParams<Scalar> &heli, Discretization method,
                                ControllerParams<Scalar, 6, 3> &out) {
     using S = PaperSettings<Scalar>;
-    const Status valid = validate_heli_params(heli);
-    if (!ok(valid)) return valid;
     typename HeliDims<Scalar>::MatXX A_c;
     typename HeliDims<Scalar>::MatXU B_c;
-    continuous_heli_model(heli, A_c, B_c);
+    const Status model = continuous_heli_model(heli, A_c, B_c);
+    if (!ok(model)) return model;
     const Status s = discretize<Scalar, 6, 3>(A_c, B_c, S::sample_period_s, method, out.A, out.B);
     if (!ok(s)) return s;
     out.sample_period_s = S::sample_period_s;

@@ -10,7 +10,9 @@
 namespace dpc {
 
 /// Squarings tried: powers up to M^(2^40) (about 1e12 samples) are examined, so any
-/// spectral radius below 1 - 1e-11 is recognized. A matrix with rho >= 1 never passes.
+/// spectral radius below 1 - 1e-11 is recognized. In exact arithmetic a matrix with
+/// rho >= 1 never passes; in floating point the rounding of the powers decides within a
+/// few ulp of 1 (in float, rho up to about 1 + 2e-7 has been seen to pass).
 constexpr int kSchurMaxSquarings = 40;
 
 template <typename Scalar, int N>

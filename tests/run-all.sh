@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The project's whole test suite: host Release build (-Werror) with every test, the same
 # under ASan/UBSan, and the Cortex-M7 and Cortex-M4 cross builds with their emulated
-# tests under QEMU. Usage: tests/run-all.sh [preset ...]  (default: all four)
+# tests under QEMU; then a short run of the benchmark suite, so that it cannot rot.
+# Usage: tests/run-all.sh [preset ...]  (default: all four presets and the short benchmark)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -15,4 +16,9 @@ for preset in "${presets[@]}"; do
   cmake --build --preset "${preset}" -j "${jobs}"
   ctest --preset "${preset}" -j "${jobs}"
 done
+if [ $# -eq 0 ]; then
+  echo "=== benchmarks, short run (figures into out/bench/) ==="
+  sim_host/bench/run_bench.sh --quick > /dev/null
+  grep -A12 "^## Targets" out/bench/bench.md
+fi
 echo "=== all test presets passed: ${presets[*]} ==="

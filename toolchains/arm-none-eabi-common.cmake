@@ -5,8 +5,9 @@
 #   DPC_BOARD_INIT    QEMU machine that emulates the board, e.g. mps2-an500
 # Options (-D on the first configure of a build tree):
 #   DPC_TARGET_FP_CONTRACT  fast (default, GCC's: a*b+c may become one fused VFMA) or
-#                           off (no fusion: float results then match an x86-64 host build
-#                           with EIGEN_DONT_VECTORIZE bit for bit, at some 13% more work)
+#                           off (no fusion, and the portable horizon kernel instead of the
+#                           VLDM one: float results then match an x86-64 host build with
+#                           EIGEN_DONT_VECTORIZE bit for bit, at a cost in instructions)
 
 # Bare metal: no OS, no dynamic loader, and the compiler cannot link an executable
 # without our startup code and linker script, so try_compile builds static libraries.
@@ -42,6 +43,10 @@ set_property(CACHE DPC_TARGET_FP_CONTRACT PROPERTY STRINGS fast off)
 # -fno-math-errno: nothing reads errno, and without it sqrtf() is a libm call that drags
 # in newlib's reentrancy data instead of one VSQRT.
 set(_dpc_common "-ffunction-sections -fdata-sections -fno-math-errno -ffp-contract=${DPC_TARGET_FP_CONTRACT}")
+if(DPC_TARGET_FP_CONTRACT STREQUAL "off")
+  # The VLDM horizon kernel fuses its multiply-adds in assembly: use the portable one.
+  string(APPEND _dpc_common " -DDPC_PORTABLE_KERNELS")
+endif()
 # No exceptions/RTTI (code size, no unwinder), no guard locks for function statics (no
 # threads), and static destructors are never registered (firmware never returns).
 set(_dpc_cxx "-fno-exceptions -fno-rtti -fno-threadsafe-statics -fno-use-cxa-atexit")

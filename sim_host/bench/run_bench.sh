@@ -19,8 +19,10 @@ for preset in host cortex-m7 cortex-m4; do
   cmake --preset "$preset" >/dev/null
 done
 cmake --build --preset host -j "$jobs" --target dpc_bench
+images="bench_O2 bench_Os"
+[ $quick = 1 ] && images="bench_quick"
 for preset in cortex-m7 cortex-m4; do
-  cmake --build --preset "$preset" -j "$jobs" --target bench_O2 bench_Os bench_quick dpc dpc_Os dpc_stack_usage
+  cmake --build --preset "$preset" -j "$jobs" --target $images dpc dpc_Os dpc_stack_usage
 done
 
 echo "== host: ns per step"
@@ -43,8 +45,6 @@ done
 echo "== targets: exact instruction counts under QEMU"
 for board in m7 m4; do
   if [ $board = m7 ]; then machine=mps2-an500; cpu=cortex-m7; else machine=mps2-an386; cpu=cortex-m4; fi
-  images="bench_O2 bench_Os"
-  [ $quick = 1 ] && images="bench_quick"
   for image in $images; do
     echo "   $board $image"
     qemu-system-arm -M $machine -cpu $cpu -nographic -monitor none -serial null \

@@ -103,6 +103,15 @@ public:
         if (u_ff != nullptr && !(nonfinite_probe(*u_ff) == Scalar(0))) return reject(Status::NonFiniteFeedforward, u_out);
         const int h = c.h;
 
+        // (3c) xp(k) = A^h x(k) + sum A^i B w(k-1-i), first: the horizon loop then has no
+        // other values live across it (less register spilling, a smaller stack). dob-hold
+        // adds its held estimate below. Mode None predicts nothing (its xp is reported as 0).
+        VecX xp;
+        if (c.mode == Mode::None)
+            xp.setZero();
+        else
+            c.horizon.predict(x, s.horizon_input, xp);
+
         // (3a) disturbance observer, fed with the input acting now: u(k-h) + M_d.
         VecU dhat;
         typename Observer::State observer_next;
@@ -124,14 +133,7 @@ public:
             Dhat.setZero();
         }
 
-        // (3c) xp(k) = A^h x(k) + sum A^i B w(k-1-i); dob-hold holds dhat(k) over the horizon.
-        // Mode None predicts nothing (its xp is reported as 0).
-        VecX xp;
-        if (c.mode == Mode::None)
-            xp.setZero();
-        else
-            c.horizon.predict(x, s.horizon_input, xp);
-        if (c.mode == Mode::DobHold) {
+        if (c.mode == Mode::DobHold) {  // section 4: dhat(k) held over the whole horizon
             Scalar held[NX];
             mat_vec(c.horizon.horizon_input_sum(), dhat, held);
             DPC_UNROLL
@@ -153,11 +155,8 @@ public:
         }
 
         // (3e) control law, then saturation; the applied u is what every history records.
-        VecX error;
-        DPC_UNROLL
-        for (int r = 0; r < NX; ++r) error(r) = chi(r) - x_ref(r);
         Scalar feedback[NU];
-        mat_vec(c.K, error, feedback);
+        mat_vec(c.K, chi - x_ref, feedback);  // the difference is formed term by term, not stored
         VecU u, net_input, horizon_input;
         DPC_UNROLL
         for (int i = 0; i < NU; ++i) {

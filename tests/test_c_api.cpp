@@ -43,6 +43,23 @@ std::unique_ptr<dpc_t> running(const dpc_config_t &cfg = paper()) {
     return c;
 }
 
+/// A = diag(a I, 0.5 I), B = [b I; 0], K = [k I, 0], L = [l I, 0] at the full capacity:
+/// decoupled axes whose powers, gains and products are easy to drive to float's limits.
+void diagonal_model(dpc_config_t &c, float a, float b, float k, float l) {
+    std::memset(c.A, 0, sizeof c.A);
+    std::memset(c.B, 0, sizeof c.B);
+    std::memset(c.K, 0, sizeof c.K);
+    std::memset(c.L, 0, sizeof c.L);
+    for (int i = 0; i < 3; ++i) {
+        c.A[i * 6 + i] = a;
+        c.A[(i + 3) * 6 + i + 3] = 0.5f;
+        c.B[i * 3 + i] = b;
+        c.K[i * 6 + i] = k;
+        c.L[i * 6 + i] = l;
+    }
+    c.delay_steps = DPC_MAX_DELAY;
+}
+
 dpc_status_t init_with(void (*edit)(dpc_config_t &)) {
     dpc_config_t c = paper();
     edit(c);
@@ -132,34 +149,11 @@ TEST_CASE("dpc_init rejects each invalid configuration with its own status") {
     CHECK(init_with([](dpc_config_t &c) { for (float &l : c.L) l = 0; }) == DPC_ERR_OBSERVER_UNSTABLE);
     CHECK(init_with([](dpc_config_t &c) { for (float &l : c.L) l = -l; }) == DPC_ERR_OBSERVER_UNSTABLE);
     // A^h overflows float while A - B K and I - L B are Schur: A = diag(5 I, 0.5 I), B = [I; 0].
-    CHECK(init_with([](dpc_config_t &c) {
-              std::memset(c.A, 0, sizeof c.A);
-              std::memset(c.B, 0, sizeof c.B);
-              std::memset(c.K, 0, sizeof c.K);
-              std::memset(c.L, 0, sizeof c.L);
-              for (int i = 0; i < 3; ++i) {
-                  c.A[i * 6 + i] = 5;
-                  c.A[(i + 3) * 6 + i + 3] = 0.5f;
-                  c.B[i * 3 + i] = 1;
-                  c.K[i * 6 + i] = 5;
-                  c.L[i * 6 + i] = 1;
-              }
-              c.delay_steps = DPC_MAX_DELAY;
-          }) == (DPC_MAX_DELAY >= 56 ? DPC_ERR_PRECOMPUTE_OVERFLOW : DPC_OK));
+    CHECK(init_with([](dpc_config_t &c) { diagonal_model(c, 5, 1, 5, 1); }) ==
+          (DPC_MAX_DELAY >= 56 ? DPC_ERR_PRECOMPUTE_OVERFLOW : DPC_OK));
     // The horizon sum of dob-hold overflows although every A^i B is finite.
     CHECK(init_with([](dpc_config_t &c) {
-              std::memset(c.A, 0, sizeof c.A);
-              std::memset(c.B, 0, sizeof c.B);
-              std::memset(c.K, 0, sizeof c.K);
-              std::memset(c.L, 0, sizeof c.L);
-              for (int i = 0; i < 3; ++i) {
-                  c.A[i * 6 + i] = 1;
-                  c.A[(i + 3) * 6 + i + 3] = 0.5f;
-                  c.B[i * 3 + i] = 1e37f;
-                  c.K[i * 6 + i] = 5e-38f;
-                  c.L[i * 6 + i] = 5e-38f;
-              }
-              c.delay_steps = DPC_MAX_DELAY;
+              diagonal_model(c, 1, 1e37f, 5e-38f, 5e-38f);
               c.mode = DPC_MODE_DOB_HOLD;
           }) == (DPC_MAX_DELAY >= 35 ? DPC_ERR_PRECOMPUTE_OVERFLOW : DPC_OK));
     // The predictor's C_p = T^j C(h, j+1) overflows for an absurd sample period.

@@ -271,6 +271,8 @@ def main(argv):
     # Memory.
     md.append("## Memory\n")
     if m7 and m7["sizeof"]:
+        md.append("sizeof(dpc::Controller<float, 6, 3, capacity, MaxOrder>) on the target; dpc_t wraps it with a"
+                  " 4-byte magic word, rounded up by the DPC_STORAGE_BYTES formula (8640 B at the default 64, 4).\n")
         md.append("| capacity (max delay) | sizeof, MaxOrder 4 [B] | sizeof, MaxOrder 2 [B] |")
         md.append("|---:|---:|---:|")
         for c, v in sorted(m7["sizeof"].items()):
@@ -323,8 +325,11 @@ def main(argv):
             rows.append(("stack of dpc_step <= 256 B (M7)", "%d B painted" % m7["stack"], verdict(m7["stack"] <= 256)))
         if 32 in m7["sizeof"]:
             s32 = m7["sizeof"][32]["order4"]
-            rows.append(("dpc_t at capacity 32 <= 4 KiB", "%d B (MaxOrder 4), %d B (MaxOrder 2)" % (s32, m7["sizeof"][32]["order2"]),
-                         verdict(s32 <= 4096)))
+            storage32 = (120 * 32 + 32 * 5 + 800 + 15) // 16 * 16  # DPC_STORAGE_BYTES at DPC_MAX_DELAY 32
+            rows.append(("dpc_t at capacity 32 <= 4 KiB",
+                         "dpc_t %d B; the controller inside it %d B (MaxOrder 4), %d B (MaxOrder 2)" % (
+                             storage32, s32, m7["sizeof"][32]["order2"]),
+                         verdict(storage32 <= 4096)))
     if cgi.get("naive") and cgi.get("dpc-proposed"):
         rows.append(("host: naive / dpc instructions", "%.1fx" % (cgi["naive"] / cgi["dpc-proposed"]), verdict(cgi["naive"] / cgi["dpc-proposed"] >= 5)))
         rows.append(("host: dynamic-double / dpc instructions", "%.1fx" % (cgi["dynamic-double"] / cgi["dpc-proposed"]),

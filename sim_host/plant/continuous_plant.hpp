@@ -5,6 +5,7 @@
 #pragma once
 
 #include "dpc/dims.hpp"
+#include "input_delay_line.hpp"
 
 namespace dpc::sim {
 
@@ -18,28 +19,24 @@ public:
 
     bool configure(const typename D::MatXX &A_c, const typename D::MatXU &B_c, const VecU &trim_input,
                    Scalar sample_period_s, int delay_steps, const VecX &x0) {
-        if (delay_steps < 1 || delay_steps > MaxDelay || !(sample_period_s > 0)) return false;
+        if (!(sample_period_s > 0) || !delay_.configure(trim_input, delay_steps)) return false;
         A_c_ = A_c;
         B_c_ = B_c;
         trim_ = trim_input;
         T_ = sample_period_s;
-        h_ = delay_steps;
         x_ = x0;
         k_ = 0;
-        for (int i = 0; i < MaxDelay; ++i) pending_[i] = -trim_input;
         return true;
     }
 
     const VecX &state() const { return x_; }
     long sample() const { return k_; }
-    const VecU &delayed_input() const { return pending_[k_ % h_]; }
+    const VecU &delayed_input() const { return delay_.acting(k_); }
 
     /// Apply u(k) and integrate over [kT, (k+1)T]; `disturbance.at_time(t)` gives d(t).
     template <typename Disturbance>
     void advance(const VecU &u_now, const Disturbance &disturbance) {
-        VecU &slot = pending_[k_ % h_];
-        const VecU held = slot + trim_;  // u(t - h_c) + M_d, constant over this sample
-        slot = u_now;
+        const VecU held = delay_.exchange(k_, u_now) + trim_;  // u(t - h_c) + M_d over this sample
         const Scalar dt = T_ / Scalar(kSubsteps);
         const Scalar t0 = T_ * Scalar(k_);
         for (int s = 0; s < kSubsteps; ++s) {
@@ -62,10 +59,9 @@ private:
     typename D::MatXX A_c_;
     typename D::MatXU B_c_;
     VecU trim_;
-    VecU pending_[MaxDelay];
-    VecX x_;
+    InputDelayLine<Scalar, MaxDelay> delay_;
+    VecX x_ = VecX::Zero();
     Scalar T_ = Scalar(0);
-    int h_ = 1;
     long k_ = 0;
 };
 

@@ -45,11 +45,10 @@ int hal_init(const hal_airframe_t *airframe) {
     dpc::HeliParams<float> heli = dpc::paper_heli_params<float>();
     heli.mass = airframe->mass_kg;
     heli.C_mr = airframe->counter_torque_N_m;
-    if (!dpc::ok(dpc::validate_heli_params(heli))) return -1;
     const float T = airframe->sample_period_s;
     D::MatXX A_c, A;
     D::MatXU B_c, B;
-    dpc::continuous_heli_model(heli, A_c, B_c);
+    if (!dpc::ok(dpc::continuous_heli_model(heli, A_c, B_c))) return -1;
     if (!dpc::ok(dpc::discretize<float, 6, 3>(A_c, B_c, T, dpc::Discretization::Euler, A, B))) return -1;
     const D::VecU trim = dpc::trim_disturbance_input(heli);
     g_airframe.kind = airframe->plant;

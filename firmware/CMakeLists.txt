@@ -150,9 +150,12 @@ foreach(image IN LISTS images)
 endforeach()
 list(JOIN image_files "|" image_files)
 if(DPC_ARM_SIZE)
-  set(size_command "${CMAKE_COMMAND}" "-DSIZE=${DPC_ARM_SIZE}" "-DLIB=$<TARGET_FILE:dpc>"
-                   "-DIMAGES=${image_files}" -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/size_report.cmake")
-  add_custom_target(size_report COMMAND ${size_command} DEPENDS dpc ${images} VERBATIM)
+  add_library(dpc_sizeof_probe OBJECT tools/sizeof_probe.c)
+  target_link_libraries(dpc_sizeof_probe PRIVATE dpc::dpc)
+  set(size_command "${CMAKE_COMMAND}" "-DSIZE=${DPC_ARM_SIZE}" "-DNM=${CMAKE_NM}" "-DLIB=$<TARGET_FILE:dpc>"
+                   "-DPROBE=$<TARGET_OBJECTS:dpc_sizeof_probe>" "-DIMAGES=${image_files}"
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/size_report.cmake")
+  add_custom_target(size_report COMMAND ${size_command} DEPENDS dpc dpc_sizeof_probe ${images} VERBATIM)
   add_test(NAME size_report COMMAND ${size_command})
 endif()
 

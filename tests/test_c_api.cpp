@@ -8,6 +8,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "c_api_from_c.h"
 #include "dpc/discretize.hpp"
@@ -71,14 +72,14 @@ dpc_status_t init_with(void (*edit)(dpc_config_t &)) {
 
 TEST_CASE("every status has its own sentence and unknown codes are named as such") {
     std::set<std::string> sentences;
-    for (int code = 0; code >= -18; --code) {
+    for (int code = 0; code >= -19; --code) {
         const char *s = status_str_from_int(code);
         REQUIRE(s != nullptr);
         CHECK(std::string(s) != "unknown status code");
         sentences.insert(s);
     }
-    CHECK(sentences.size() == 19);
-    CHECK(std::string(status_str_from_int(-19)) == "unknown status code");
+    CHECK(sentences.size() == 20);
+    CHECK(std::string(status_str_from_int(-20)) == "unknown status code");
     CHECK(std::string(status_str_from_int(5)) == "unknown status code");
     CHECK(std::string(status_str_from_int(-100000)) == "unknown status code");
     CHECK(std::string(dpc_mode_str(DPC_MODE_DOB_HOLD)) == "dob-hold");
@@ -304,6 +305,41 @@ TEST_CASE("NULL and uninitialized controllers get zeros and their own status") {
     CHECK(dpc_telemetry(ctl.get(), nullptr) == DPC_ERR_NULL_POINTER);
     CHECK(dpc_safe_command(nullptr, u) == DPC_ERR_NULL_POINTER);
     CHECK(dpc_safe_command(ctl.get(), nullptr) == DPC_ERR_NULL_POINTER);
+}
+
+TEST_CASE("storage off the 16-byte boundary is rejected before a byte of it is read or written") {
+    // A running controller copied into a buffer at every misaligned offset: an aligned copy
+    // would step (the bytes are valid), so only the alignment check can reject these. The
+    // guard bytes around the copy must not change, and the copy itself must not either.
+    auto original = running();
+    constexpr std::size_t kGuard = 64;
+    alignas(16) static unsigned char buffer[sizeof(dpc_t) + 2 * kGuard];
+    const dpc_config_t cfg = paper();
+    for (std::size_t offset = 1; offset < DPC_STORAGE_ALIGNMENT; ++offset) {
+        std::memset(buffer, 0x5A, sizeof buffer);
+        unsigned char *at = buffer + kGuard + offset;
+        std::memcpy(at, original.get(), sizeof(dpc_t));
+        std::vector<unsigned char> before(buffer, buffer + sizeof buffer);
+        dpc_t *misaligned = reinterpret_cast<dpc_t *>(at);
+        float u[3] = {7, 7, 7};
+        CHECK(dpc_step(misaligned, kX, kRef, nullptr, u) == DPC_ERR_MISALIGNED);
+        CHECK((u[0] == 0 && u[1] == 0 && u[2] == 0));
+        CHECK(dpc_init(misaligned, &cfg) == DPC_ERR_MISALIGNED);
+        dpc_telemetry_t t;
+        std::memset(&t, 0x7F, sizeof t);
+        CHECK(dpc_telemetry(misaligned, &t) == DPC_ERR_MISALIGNED);
+        CHECK((t.steps == 0 && t.u[2] == 0));
+        u[0] = 7;
+        CHECK(dpc_safe_command(misaligned, u) == DPC_ERR_MISALIGNED);
+        CHECK(u[0] == 0);
+        dpc_reset(misaligned);  // no effect
+        CHECK(std::memcmp(before.data(), buffer, sizeof buffer) == 0);
+    }
+    // The same bytes on the boundary are a working controller: the fixture is not broken.
+    dpc_t *aligned = reinterpret_cast<dpc_t *>(buffer + kGuard);
+    std::memcpy(aligned, original.get(), sizeof(dpc_t));
+    float u[3];
+    CHECK(dpc_step(aligned, kX, kRef, nullptr, u) == DPC_OK);
 }
 
 TEST_CASE("telemetry reports the last accepted step, and reset returns it to zero") {

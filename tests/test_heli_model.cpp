@@ -181,4 +181,7 @@ TEST_CASE("helicopter parameter validation rejects non-physical values") {
     CHECK(with([](HeliParams<double> &p) { p.S_beta = 0; }) == Status::BadModelParams);
     CHECK(with([](HeliParams<double> &p) { p.mass = NAN; }) == Status::BadModelParams);
     CHECK(with([](HeliParams<double> &p) { p.l_T = -0.8; }) == Status::BadModelParams);
+    CHECK(with([](HeliParams<double> &p) { p.n_blades = 2.5; }) == Status::BadModelParams);  // not a count
+    CHECK(with([](HeliParams<double> &p) { p.n_blades = 0.5; }) == Status::BadModelParams);
+    CHECK(with([](HeliParams<double> &p) { p.n_blades = 3; }) == Status::Ok);
 }

@@ -191,6 +191,9 @@ TEST_CASE("the command line parser accepts the documented flags and rejects anyt
     CHECK(error({"--controller", "pid", "--out", "x"}) != "");
     CHECK(error({"--steps", "0", "--out", "x"}) != "");
     CHECK(error({"--steps", "12x", "--out", "x"}) != "");
+    CHECK(error({"--steps", " 12", "--out", "x"}) != "");  // white space on either side alike
+    CHECK(error({"--steps", "12 ", "--out", "x"}) != "");
+    CHECK(error({"--omega0", " 0.5", "--out", "x"}) != "");
     CHECK(error({"--steps"}) != "");                                  // missing value
     CHECK(error({"--omega0", "-1", "--out", "x"}) != "");
     CHECK(error({"--omega0", "nan", "--out", "x"}) != "");

@@ -37,18 +37,30 @@ static_assert(DPC_MAX_DELAY >= 1 && DPC_MAX_DELAY <= 65535, "DPC_MAX_DELAY must 
 static_assert(static_cast<int>(dpc::Status::StepOverflow) == DPC_ERR_STEP_OVERFLOW, "status tables disagree");
 static_assert(static_cast<int>(dpc::Status::NullPointer) == DPC_ERR_NULL_POINTER, "status tables disagree");
 static_assert(static_cast<int>(dpc::Status::PrecomputeOverflow) == DPC_ERR_PRECOMPUTE_OVERFLOW, "status tables disagree");
+static_assert(static_cast<int>(dpc::Status::MisalignedStorage) == DPC_ERR_MISALIGNED, "status tables disagree");
 static_assert(static_cast<int>(dpc::Mode::None) == DPC_MODE_NONE, "mode tables disagree");
+
+static_assert(alignof(Storage) <= DPC_STORAGE_ALIGNMENT, "the alignment check is weaker than the controller needs");
 
 Storage *storage_of(dpc_t *self) { return static_cast<Storage *>(static_cast<void *>(self->opaque)); }
 const Storage *storage_of(const dpc_t *self) { return static_cast<const Storage *>(static_cast<const void *>(self->opaque)); }
 
-/// The running controller, or nullptr for NULL / never-initialized storage.
-const Ctl *controller_of(const dpc_t *self) {
-    if (self == nullptr) return nullptr;
+/// The running controller behind self, or why there is none. Checked in this order, so
+/// that nothing is read through a NULL or misaligned pointer.
+struct Lookup {
+    const Ctl *controller;
+    dpc_status_t why;  ///< DPC_OK exactly when controller is set
+};
+Lookup look_up(const dpc_t *self) {
+    if (self == nullptr) return {nullptr, DPC_ERR_NULL_POINTER};
+    if (reinterpret_cast<std::uintptr_t>(self) % DPC_STORAGE_ALIGNMENT != 0) return {nullptr, DPC_ERR_MISALIGNED};
     const Storage *s = storage_of(self);
-    return s->magic == kInitializedMagic ? &s->controller : nullptr;
+    if (s->magic != kInitializedMagic) return {nullptr, DPC_ERR_NOT_INITIALIZED};
+    return {&s->controller, DPC_OK};
 }
-Ctl *controller_of(dpc_t *self) { return const_cast<Ctl *>(controller_of(static_cast<const dpc_t *>(self))); }
+Ctl *mutable_controller(dpc_t *self, const Lookup &found) {
+    return found.controller != nullptr ? &storage_of(self)->controller : nullptr;
+}
 
 dpc_status_t to_c(dpc::Status s) { return static_cast<dpc_status_t>(static_cast<int>(s)); }
 
@@ -165,9 +177,11 @@ void dpc_config_paper(dpc_config_t *cfg) {
 size_t dpc_storage_size(void) { return sizeof(Storage); }
 
 dpc_status_t dpc_init(dpc_t *self, const dpc_config_t *cfg) {
-    if (self == nullptr || cfg == nullptr) return DPC_ERR_NULL_POINTER;
+    if (cfg == nullptr) return DPC_ERR_NULL_POINTER;
+    const Lookup found = look_up(self);
+    if (found.why == DPC_ERR_NULL_POINTER || found.why == DPC_ERR_MISALIGNED) return found.why;
     const Ctl::Params p = params_from(*cfg);
-    if (Ctl *running = controller_of(self)) return to_c(running->init(p));  // unchanged on error
+    if (Ctl *running = mutable_controller(self, found)) return to_c(running->init(p));  // unchanged on error
     const dpc::Status s = dpc::check_params<DPC_MAX_DELAY, DPC_MAX_ORDER>(p);
     if (!dpc::ok(s)) return to_c(s);  // fresh storage stays untouched
     Storage *storage = storage_of(self);
@@ -179,18 +193,15 @@ dpc_status_t dpc_init(dpc_t *self, const dpc_config_t *cfg) {
 }
 
 void dpc_reset(dpc_t *self) {
-    if (Ctl *ctl = controller_of(self)) ctl->reset();
+    if (Ctl *ctl = mutable_controller(self, look_up(self))) ctl->reset();
 }
 
 dpc_status_t dpc_step(dpc_t *self, const float x[6], const float x_ref[6], const float u_ff[3], float u_out[3]) {
-    if (self == nullptr) {
-        if (u_out != nullptr) u_out[0] = u_out[1] = u_out[2] = 0.0f;
-        return DPC_ERR_NULL_POINTER;
-    }
-    Ctl *ctl = controller_of(self);
+    const Lookup found = look_up(self);
+    Ctl *ctl = mutable_controller(self, found);
     if (ctl == nullptr) {
         if (u_out != nullptr) u_out[0] = u_out[1] = u_out[2] = 0.0f;
-        return DPC_ERR_NOT_INITIALIZED;
+        return found.why;
     }
     if (u_out == nullptr) return DPC_ERR_NULL_POINTER;
     if (x == nullptr || x_ref == nullptr) {
@@ -206,13 +217,13 @@ dpc_status_t dpc_step(dpc_t *self, const float x[6], const float x_ref[6], const
 }
 
 dpc_status_t dpc_telemetry(const dpc_t *self, dpc_telemetry_t *out) {
-    if (self == nullptr || out == nullptr) return DPC_ERR_NULL_POINTER;
-    const Ctl *ctl = controller_of(self);
-    if (ctl == nullptr) {
+    if (out == nullptr) return DPC_ERR_NULL_POINTER;
+    const Lookup found = look_up(self);
+    if (found.controller == nullptr) {
         *out = dpc_telemetry_t{};
-        return DPC_ERR_NOT_INITIALIZED;
+        return found.why;
     }
-    const Ctl::Telemetry &t = ctl->telemetry();
+    const Ctl::Telemetry &t = found.controller->telemetry();
     store_row_major(t.dhat, out->dhat);
     store_row_major(t.dpred, out->dpred);
     store_row_major(t.chi, out->chi);
@@ -223,10 +234,10 @@ dpc_status_t dpc_telemetry(const dpc_t *self, dpc_telemetry_t *out) {
 }
 
 dpc_status_t dpc_safe_command(const dpc_t *self, float u_out[3]) {
-    if (self == nullptr || u_out == nullptr) return DPC_ERR_NULL_POINTER;
-    const Ctl *ctl = controller_of(self);
-    store_row_major(ctl != nullptr ? ctl->safe_command() : D::VecU::Zero(), u_out);
-    return ctl != nullptr ? DPC_OK : DPC_ERR_NOT_INITIALIZED;
+    if (u_out == nullptr) return DPC_ERR_NULL_POINTER;
+    const Lookup found = look_up(self);
+    store_row_major(found.controller != nullptr ? found.controller->safe_command() : D::VecU::Zero(), u_out);
+    return found.why;
 }
 
 }  // extern "C"

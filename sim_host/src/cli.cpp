@@ -1,5 +1,6 @@
 #include "cli.hpp"
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -37,8 +38,14 @@ const char *const kUsage =
 
 namespace {
 
+/// strtod and strtol skip leading white space; a value with white space on either side is
+/// rejected on both sides alike.
+bool starts_like_a_number(const std::string &s) {
+    return !s.empty() && !std::isspace(static_cast<unsigned char>(s.front()));
+}
+
 bool parse_double(const std::string &s, double &v) {
-    if (s.empty()) return false;
+    if (!starts_like_a_number(s)) return false;
     char *end = nullptr;
     errno = 0;
     v = std::strtod(s.c_str(), &end);
@@ -46,7 +53,7 @@ bool parse_double(const std::string &s, double &v) {
 }
 
 bool parse_long(const std::string &s, long lo, long hi, long &v) {
-    if (s.empty()) return false;
+    if (!starts_like_a_number(s)) return false;
     char *end = nullptr;
     errno = 0;
     v = std::strtol(s.c_str(), &end, 10);

@@ -68,9 +68,11 @@ typedef enum {
     DPC_ERR_NONFINITE_STATE = -15,       /**< dpc_step: x holds a NaN/Inf */
     DPC_ERR_NONFINITE_REFERENCE = -16,   /**< dpc_step: x_ref holds a NaN/Inf */
     DPC_ERR_NONFINITE_FEEDFORWARD = -17, /**< dpc_step: u_ff holds a NaN/Inf */
-    DPC_ERR_STEP_OVERFLOW = -18          /**< dpc_step: finite inputs but the arithmetic overflowed (the
+    DPC_ERR_STEP_OVERFLOW = -18,         /**< dpc_step: finite inputs but the arithmetic overflowed (the
                                               command before saturation, or a value the step
                                               stores: prediction, observer or predictor state) */
+    DPC_ERR_MISALIGNED = -19             /**< self is not DPC_STORAGE_ALIGNMENT-aligned: a cast buffer, not a
+                                              dpc_t object; nothing is read or written through it */
 } dpc_status_t;
 
 /** A fixed sentence for every status; "unknown status code" for other values. Never NULL. */
@@ -109,7 +111,7 @@ typedef struct {
     float S_beta;             /**< [-] stiffness number */
     float h_R;                /**< [m] hub height above the centre of gravity */
     float l_T;                /**< [m] tail-rotor arm */
-    float n_blades;           /**< [-] number of main-rotor blades */
+    float n_blades;           /**< [-] number of main-rotor blades, a whole number >= 1 */
     float mass;               /**< [kg] so that the hover thrust is m g */
     float gravity;            /**< [m/s^2] */
     float C_mr;               /**< [N m] main-rotor counter torque */
@@ -139,10 +141,19 @@ dpc_status_t dpc_delay_steps(float delay_s, float T, uint16_t *delay_steps);
  *  at compile time that the controller fits with < 256 B to spare. */
 #define DPC_STORAGE_BYTES ((120u * DPC_MAX_DELAY + 32u * (DPC_MAX_ORDER + 1u) + 800u + 15u) / 16u * 16u)
 
+/** Every function taking a dpc_t checks that it sits on this boundary (DPC_ERR_MISALIGNED
+ *  otherwise). A dpc_t object has it; a dpc_t pointer cast from a byte buffer may not. */
+#define DPC_STORAGE_ALIGNMENT 16u
 #if defined(__GNUC__) || defined(__clang__)
 #define DPC_STORAGE_ALIGN __attribute__((aligned(16)))
+#elif defined(__cplusplus) && __cplusplus >= 201103L
+#define DPC_STORAGE_ALIGN alignas(16)
+#elif defined(__STDC_VERSION__) && __STDC_VERSION__ >= 201112L
+#define DPC_STORAGE_ALIGN _Alignas(16)
+#elif defined(_MSC_VER)
+#define DPC_STORAGE_ALIGN __declspec(align(16))
 #else
-#define DPC_STORAGE_ALIGN
+#define DPC_STORAGE_ALIGN /* unknown compiler: place dpc_t on a 16-byte boundary yourself */
 #endif
 
 /** One controller: configuration-derived constants and state. A complete type of fixed
@@ -157,13 +168,13 @@ size_t dpc_storage_size(void);
 /** Validates *cfg in full, then sets the controller up and resets it (u(j) = -Md for j < 0).
  *  On any error the storage is left exactly as it was: a controller that was running keeps
  *  its previous configuration and state; fresh storage stays uninitialized.
- *  Errors, the first that applies in this order: DPC_ERR_NULL_POINTER, _SAMPLE_PERIOD,
+ *  Errors, the first that applies in this order: DPC_ERR_NULL_POINTER, _MISALIGNED, _SAMPLE_PERIOD,
  *  _DELAY_RANGE, _MODE, _ORDER_RANGE, _OMEGA0, _NONFINITE_CONFIG, _INPUT_LIMITS,
  *  _CLOSED_LOOP_UNSTABLE, _OBSERVER_UNSTABLE, _PRECOMPUTE_OVERFLOW (A^h, any A^i B, their
  *  sum, the predictor coefficients, or the observer's L(A - I) and L B overflow float). */
 dpc_status_t dpc_init(dpc_t *self, const dpc_config_t *cfg);
 
-/** Back to sample 0 with the same configuration. NULL or uninitialized: no effect. */
+/** Back to sample 0 with the same configuration. NULL, misaligned or uninitialized: no effect. */
 void dpc_reset(dpc_t *self);
 
 /** One control period at sample k.
@@ -179,7 +190,7 @@ void dpc_reset(dpc_t *self);
  *    - DPC_ERR_NULL_POINTER (self, x or x_ref NULL) with self initialized, and
  *      DPC_ERR_NONFINITE_STATE, _REFERENCE, _FEEDFORWARD, DPC_ERR_STEP_OVERFLOW:
  *      the trim hold -Md clamped to [u_min, u_max] (zero net moment as modelled);
- *    - self NULL or DPC_ERR_NOT_INITIALIZED: zeros.
+ *    - self NULL, DPC_ERR_MISALIGNED or DPC_ERR_NOT_INITIALIZED: zeros.
  *  After a rejected step the input history no longer matches what the plant receives if
  *  the safe command is applied; call dpc_reset() before resuming closed-loop control. */
 dpc_status_t dpc_step(dpc_t *self, const float x[6], const float x_ref[6], const float u_ff[3], float u_out[3]);
@@ -195,11 +206,12 @@ typedef struct {
     uint32_t steps; /**< accepted steps since init or reset (saturates at UINT32_MAX) */
 } dpc_telemetry_t;
 
-/** Errors: DPC_ERR_NULL_POINTER, DPC_ERR_NOT_INITIALIZED (*out then zeroed). */
+/** Errors: DPC_ERR_NULL_POINTER, DPC_ERR_MISALIGNED, DPC_ERR_NOT_INITIALIZED; on each, *out
+ *  (if not NULL) is zeroed. */
 dpc_status_t dpc_telemetry(const dpc_t *self, dpc_telemetry_t *out);
 
 /** The command a rejected step returns (see dpc_step). Errors: DPC_ERR_NULL_POINTER,
- *  DPC_ERR_NOT_INITIALIZED (u_out then zeroed). */
+ *  DPC_ERR_MISALIGNED, DPC_ERR_NOT_INITIALIZED; on each, u_out (if not NULL) is zeroed. */
 dpc_status_t dpc_safe_command(const dpc_t *self, float u_out[3]);
 
 #ifdef __cplusplus

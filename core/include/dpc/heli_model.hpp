@@ -61,7 +61,8 @@ Status validate_heli_params(const HeliParams<Scalar> &p) {
         if (!std::isfinite(v)) return Status::BadModelParams;
     const bool inertia_positive_definite = p.Ixx > 0 && p.Iyy > 0 && p.Izz > 0 && p.Ixx * p.Izz > p.Ixz * p.Ixz;
     const bool rotor_physical = p.K_beta > 0 && p.I_beta > 0 && p.gamma_beta > 0 && p.S_beta > 0 &&
-                                p.n_blades > 0 && p.mass > 0 && p.gravity >= 0 && p.l_T > 0;
+                                p.n_blades >= 1 && p.n_blades == std::floor(p.n_blades) && p.mass > 0 &&
+                                p.gravity >= 0 && p.l_T > 0;  // a blade count is a whole number
     if (!inertia_positive_definite || !rotor_physical) return Status::BadModelParams;
     if (!(flap_stiffness_N_m_rad(p) > 0)) return Status::BadModelParams;  // a net negative hub spring
     return Status::Ok;

@@ -24,6 +24,7 @@ enum class Status : int {
     NonFiniteReference = -16,     ///< x_d(k+h) holds a NaN or Inf
     NonFiniteFeedforward = -17,   ///< u_ff holds a NaN or Inf
     StepOverflow = -18,           ///< finite inputs, but the step's arithmetic overflowed
+    MisalignedStorage = -19,      ///< C API: the dpc_t pointer is not 16-byte aligned
 };
 
 constexpr bool ok(Status s) { return s == Status::Ok; }
@@ -50,6 +51,7 @@ constexpr const char *status_string(Status s) {
         case Status::NonFiniteReference: return "reference x_d(k+h) holds a NaN or Inf; step rejected";
         case Status::NonFiniteFeedforward: return "feedforward u_ff holds a NaN or Inf; step rejected";
         case Status::StepOverflow: return "step arithmetic overflowed; step rejected";
+        case Status::MisalignedStorage: return "controller storage is not 16-byte aligned (a cast buffer, not a dpc_t object)";
     }
     return "unknown status code";
 }

@@ -4,7 +4,7 @@
 # baselines, scaling in h and r, stack, sizes). Writes out/bench/: bench.json, bench.md,
 # scaling.png and the raw outputs. Figures, not tests.
 #
-#   sim_host/bench/run_bench.sh           the full suite (about 8 minutes on 2 cores)
+#   sim_host/bench/run_bench.sh           the full suite (8 to 10 minutes on 2 cores)
 #   sim_host/bench/run_bench.sh --quick   short runs (CI): 200 scenario steps per mode
 set -euo pipefail
 cd "$(dirname "$0")/../.."

@@ -3,13 +3,12 @@
 #include <cmath>
 #include <memory>
 
-#include "continuous_plant.hpp"
-#include "discrete_plant.hpp"
 #include "dpc/controller.hpp"
 #include "dpc/dpc.h"
 #include "dpc/feedforward.hpp"
 #include "dpc/heli_model.hpp"
 #include "dpc/paper_config.hpp"
+#include "paper_plant.hpp"
 #include "paper_scenario.hpp"
 
 namespace dpc::sim {
@@ -115,42 +114,6 @@ void copy_to(std::array<double, A::RowsAtCompileTime> &out, const A &v) {
     for (int i = 0; i < A::RowsAtCompileTime; ++i) out[static_cast<size_t>(i)] = v(i);
 }
 
-/// The plant, either kind, behind one call.
-class Plant {
-public:
-    Status configure(const SimOptions &o, double mass_kg, int delay_steps, double T) {
-        kind_ = o.plant;
-        const HeliParams<double> heli = heli_with(mass_kg, o.counter_torque_N_m);
-        D::MatXX A_c, A;
-        D::MatXU B_c, B;
-        const Status model = continuous_heli_model(heli, A_c, B_c);
-        if (!ok(model)) return model;
-        const D::VecU trim = trim_disturbance_input(heli);
-        const D::VecX x0 = D::VecX::Zero();
-        disturbance_ = PaperDisturbance<double>{T};
-        if (kind_ == PlantKind::Continuous) {
-            return continuous_.configure(A_c, B_c, trim, T, delay_steps, x0) ? Status::Ok : Status::DelayOutOfRange;
-        }
-        const Status s = discretize<double, 6, 3>(A_c, B_c, T, o.discretization, A, B);
-        if (!ok(s)) return s;
-        return discrete_.configure(A, B, trim, delay_steps, x0) ? Status::Ok : Status::DelayOutOfRange;
-    }
-    const D::VecX &state() const { return kind_ == PlantKind::Discrete ? discrete_.state() : continuous_.state(); }
-    D::VecU disturbance(long k) const { return disturbance_.at_sample(k); }
-    void advance(const D::VecU &u) {
-        if (kind_ == PlantKind::Discrete)
-            discrete_.advance(u, disturbance_);
-        else
-            continuous_.advance(u, disturbance_);
-    }
-
-private:
-    PlantKind kind_ = PlantKind::Discrete;
-    PaperDisturbance<double> disturbance_{0.01};
-    DiscretePlant<double, DPC_MAX_DELAY> discrete_;
-    ContinuousPlant<double, DPC_MAX_DELAY> continuous_;
-};
-
 }  // namespace
 
 SimResult run_simulation(const SimOptions &o) {
@@ -178,8 +141,9 @@ SimResult run_simulation(const SimOptions &o) {
     if (!ok(r.init_status)) return r;
 
     const double plant_mass = o.plant_mass_kg > 0 ? o.plant_mass_kg : o.mass_kg;
-    auto plant = std::make_unique<Plant>();
-    r.init_status = plant->configure(o, plant_mass, params.delay_steps, params.sample_period_s);
+    auto plant = std::make_unique<PaperPlant<double, DPC_MAX_DELAY>>();
+    r.init_status = plant->configure(o.plant, heli_with(plant_mass, o.counter_torque_N_m), params.sample_period_s,
+                                     o.discretization, params.delay_steps, PaperDisturbance<double>{params.sample_period_s});
     if (!ok(r.init_status)) return r;
 
     ReferenceFeedforward<double, 6, 3> ff;

@@ -10,11 +10,11 @@
 #include "dpc/discretize.hpp"
 #include "dpc/mode.hpp"
 #include "dpc/status.hpp"
+#include "paper_plant.hpp"
 
 namespace dpc::sim {
 
 enum class Precision { Float, Double };
-enum class PlantKind { Discrete, Continuous };
 
 const char *precision_name(Precision p);
 const char *plant_name(PlantKind p);

@@ -110,5 +110,4 @@ Status continuous_heli_model(const HeliParams<Scalar> &p, typename HeliDims<Scal
                                                                                          : Status::BadModelParams;
 }
 
-
 }  // namespace dpc

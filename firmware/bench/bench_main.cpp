@@ -17,7 +17,6 @@
 #include "discrete_plant.hpp"
 #include "dpc/controller.hpp"
 #include "dpc/dpc.h"
-#include "dpc/paper_config.hpp"
 #include "exact_count.h"
 #include "hal/fmt.h"
 #include "hal/hal.h"
@@ -180,18 +179,12 @@ void restore_baseline(void *c) {
     *s->live = *s->saved;  // dynamic Eigen: a deep copy through the heap (not measured)
 }
 
-dpc::ControllerParams<float, 6, 3> paper_params() {
-    dpc::ControllerParams<float, 6, 3> p;
-    dpc::paper_controller_params(dpc::paper_heli_params<float>(), dpc::Discretization::Euler, p);
-    return p;
-}
-
 template <typename Impl>
 void bench_baseline(const char *name, Impl &live, Impl &saved) {
     dpc_config_t cfg;
     dpc_config_paper(&cfg);
     if (!start_airframe(cfg)) hal_exit(1);
-    live.init(paper_params());
+    live.init(dpc::bench::paper_params<float>());
     for (uint32_t k = 0; k < BENCH_BASELINE_STEPS; ++k) {
         float x[6], x_ref[6];
         read_inputs(k, cfg.delay_steps, x, x_ref);
@@ -266,7 +259,7 @@ void bench_scale_point(dpc_mode_t mode, int h) {
     static_assert(sizeof(Ctl) % 4 == 0, "bench_copy_words copies whole words");
     static Ctl live_storage, saved_storage;
     Ctl *live = &live_storage, *saved = &saved_storage;
-    dpc::ControllerParams<float, 6, 3> p = paper_params();
+    dpc::ControllerParams<float, 6, 3> p = dpc::bench::paper_params<float>();
     p.delay_steps = h;
     p.predictor_order = R;
     p.mode = static_cast<dpc::Mode>(static_cast<int>(mode));

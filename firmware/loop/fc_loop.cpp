@@ -70,12 +70,10 @@ extern "C" void fc_loop_run(dpc_t *controller, const fc_loop_options_t *options,
         hal_read_state(x);
         const uint32_t k = hal_sample_index();
         if (k == options->inject_nan_at) x[1] = NAN;
-        const Eigen::Matrix<float, 6, 1> xd = reference.at_sample(static_cast<long>(k) + options->lead_steps);
-        float x_ref[6];
-        for (int i = 0; i < 6; ++i) x_ref[i] = xd(i);
+        const Eigen::Matrix<float, 6, 1> x_ref = reference.at_sample(static_cast<long>(k) + options->lead_steps);
 
         const uint32_t t0 = hal_cycle_counter();
-        const dpc_status_t s = dpc_step(controller, x, x_ref, nullptr, u);
+        const dpc_status_t s = dpc_step(controller, x, x_ref.data(), nullptr, u);
         const uint32_t cost = hal_cycle_counter() - t0;
 
         hal_write_actuators(u);  // on a rejection u is the safe command

@@ -16,8 +16,18 @@
 
 #include "dpc/controller_params.hpp"
 #include "dpc/disturbance_predictor.hpp"
+#include "dpc/paper_config.hpp"
 
 namespace dpc::bench {
+
+/// The configuration every implementation is benchmarked at: MODEL.md section 5 (proposed,
+/// h = 30, r = 2, Euler). It cannot fail for the paper's parameters.
+template <typename Scalar>
+ControllerParams<Scalar, 6, 3> paper_params() {
+    ControllerParams<Scalar, 6, 3> p;
+    paper_controller_params(paper_heli_params<Scalar>(), Discretization::Euler, p);
+    return p;
+}
 
 template <typename Scalar>
 class NaiveStep {

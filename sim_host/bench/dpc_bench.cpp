@@ -23,7 +23,6 @@
 
 #include "baselines.hpp"
 #include "dpc/dpc.h"
-#include "dpc/paper_config.hpp"
 #include "discrete_plant.hpp"
 #include "paper_scenario.hpp"
 #include "simulation.hpp"
@@ -58,13 +57,6 @@ Inputs record(Mode mode, long steps) {
     return in;
 }
 
-template <typename Scalar>
-dpc::ControllerParams<Scalar, 6, 3> paper_params() {
-    dpc::ControllerParams<Scalar, 6, 3> p;
-    dpc::paper_controller_params(dpc::paper_heli_params<Scalar>(), dpc::Discretization::Euler, p);
-    return p;
-}
-
 /// One implementation behind a uniform step.
 struct Impl {
     virtual ~Impl() = default;
@@ -86,7 +78,7 @@ struct CApi final : Impl {
 
 struct Naive final : Impl {
     dpc::bench::NaiveStep<float> ctl;
-    Naive() { ctl.init(paper_params<float>()); }
+    Naive() { ctl.init(dpc::bench::paper_params<float>()); }
     void reset() override { ctl.reset(); }
     void step(const float *x, const float *x_ref, float *u) override {
         const Eigen::Matrix<float, 3, 1> v =
@@ -98,7 +90,7 @@ struct Naive final : Impl {
 template <typename Scalar>
 struct Dynamic final : Impl {
     dpc::bench::DynamicStep<Scalar> ctl;
-    Dynamic() { ctl.init(paper_params<float>()); }
+    Dynamic() { ctl.init(dpc::bench::paper_params<float>()); }
     void reset() override { ctl.reset(); }
     void step(const float *x, const float *x_ref, float *u) override {
         const auto v =
@@ -130,7 +122,7 @@ double percentile(std::vector<double> v, double q) {
 
 /// u(k) of `impl` in closed loop with the discrete paper plant (proposed mode scenario).
 std::vector<std::array<float, 3>> closed_loop_commands(Impl &impl, long steps) {
-    const auto p = paper_params<double>();
+    const auto p = dpc::bench::paper_params<double>();
     dpc::sim::DiscretePlant<double, 64> plant;
     plant.configure(p.A, p.B, p.trim_input, p.delay_steps, Eigen::Matrix<double, 6, 1>::Zero());
     const dpc::sim::PaperReference<double> ref{0.01};

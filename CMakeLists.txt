@@ -31,13 +31,13 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(core)
 
-# Plants and scenario: header-only, scalar-templated and heap-free, so that the host
-# tools and the target images build the same sources.
-add_library(dpc_plant INTERFACE)
-add_library(dpc::plant ALIAS dpc_plant)
-target_include_directories(dpc_plant INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/sim_host/plant
-                                               ${CMAKE_CURRENT_SOURCE_DIR}/sim_host/scenario)
-target_link_libraries(dpc_plant INTERFACE dpc::core)
+# The simulation module (sim_host/sim: studies, signals, plants): header-only,
+# scalar-templated and heap-free, so that the host tools and the target images build the
+# same sources. Included as "sim/...".
+add_library(dpc_sim_module INTERFACE)
+add_library(dpc::sim ALIAS dpc_sim_module)
+target_include_directories(dpc_sim_module INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/sim_host)
+target_link_libraries(dpc_sim_module INTERFACE dpc::core)
 
 enable_testing()
 add_subdirectory(hal)       # the loop's boundary: host stub or mps2 board, plus the simulated airframe

@@ -5,19 +5,21 @@
 # fc_loop: one source for host and target. It sees dpc.h and hal.h, nothing else.
 add_library(fc_loop STATIC loop/fc_loop.cpp)
 target_include_directories(fc_loop PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/loop")
-target_link_libraries(fc_loop PUBLIC dpc::dpc hal::api PRIVATE hal::fmt dpc::plant)
+target_link_libraries(fc_loop PUBLIC dpc::dpc hal::api PRIVATE hal::fmt)
 dpc_set_warnings(fc_loop)
 
 # fc_strict: libdpc, the airframe and the loop compiled together in plain IEEE evaluation
 # order: no fused multiply-add (-ffp-contract=off) and no SIMD reordering of Eigen's sums
 # (EIGEN_DONT_VECTORIZE). Built on host and target alike, the two compute the same bits,
-# which is what the exact firmware-in-the-loop test checks.
+# which is what the exact firmware-in-the-loop test checks. PUBLIC: the program's main,
+# which evaluates the study's reference, is compiled the same way.
 add_library(fc_strict STATIC ${PROJECT_SOURCE_DIR}/core/src/dpc.cpp ${PROJECT_SOURCE_DIR}/hal/sim/airframe.cpp
                              loop/fc_loop.cpp)
 target_include_directories(fc_strict PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/loop")
-target_link_libraries(fc_strict PUBLIC dpc::core hal::api PRIVATE hal::fmt dpc::plant)
-target_compile_options(fc_strict PRIVATE -ffp-contract=off)
-target_compile_definitions(fc_strict PRIVATE EIGEN_DONT_VECTORIZE DPC_PORTABLE_KERNELS)
+target_include_directories(fc_strict PUBLIC "${PROJECT_SOURCE_DIR}/hal/sim/include")
+target_link_libraries(fc_strict PUBLIC dpc::core dpc::sim hal::api PRIVATE hal::fmt)
+target_compile_options(fc_strict PUBLIC -ffp-contract=off)
+target_compile_definitions(fc_strict PUBLIC EIGEN_DONT_VECTORIZE DPC_PORTABLE_KERNELS)
 dpc_set_warnings(fc_strict)
 
 if(NOT CMAKE_CROSSCOMPILING)
@@ -95,7 +97,7 @@ fc_add_scenario_image(fc_scenario_none LIBRARIES ${fc_default_stack} DEFINITIONS
 mps2_add_qemu_test(fc_scenario_none fc_scenario_none STATUS 5
                    REGEX "rejected k=[0-9]+ status=-18 [(]step arithmetic overflowed" TIMEOUT 120)
 fc_add_scenario_image(fc_scenario_continuous LIBRARIES ${fc_default_stack}
-                      DEFINITIONS FC_PLANT=HAL_PLANT_CONTINUOUS FC_STEPS=2000)
+                      DEFINITIONS FC_PLANT_CONTINUOUS=1 FC_STEPS=2000)
 mps2_add_qemu_test(fc_scenario_continuous fc_scenario_continuous REGEX "steps 2000 rejected 0" TIMEOUT 120)
 # Fault drill: a NaN state at k = 500 is reported with its documented status, the safe
 # command is applied and the loop carries on; the image ends with FC_EXIT_REJECTED (5).
@@ -167,7 +169,7 @@ function(fc_add_bench_image name opt steps baseline_steps)
   mps2_add_image(${name} ALLOW_HEAP
     SOURCES bench/bench_main.cpp bench/exact_count.c bench/copy_words.c
             ${PROJECT_SOURCE_DIR}/core/src/dpc.cpp ${PROJECT_SOURCE_DIR}/hal/sim/airframe.cpp
-    LIBRARIES dpc::core dpc::plant hal::fmt)
+    LIBRARIES dpc::core dpc::sim hal::fmt)
   target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/bench" "${PROJECT_SOURCE_DIR}/sim_host/bench")
   target_compile_options(${name} PRIVATE -${opt})
   target_compile_definitions(${name} PRIVATE BENCH_OPT="${opt}" BENCH_STEPS=${steps} BENCH_BASELINE_STEPS=${baseline_steps})

@@ -10,11 +10,13 @@ add_library(hal::fmt ALIAS hal_fmt)
 target_include_directories(hal_fmt PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/common/include")
 dpc_set_warnings(hal_fmt)
 
-# The simulated airframe (hal_init, hal_read_state, hal_write_actuators, hal_wait_tick,
-# ...): the sim_host plants in float behind the HAL, the same code on host and target.
+# The simulated airframe (hal_read_state, hal_write_actuators, hal_wait_tick, ...): the
+# plant of a study in float behind the HAL, the same code on host and target; set up by
+# hal_sim_airframe_init() (hal/sim/include/hal_sim/airframe.hpp).
 add_library(hal_airframe STATIC sim/airframe.cpp)
 add_library(hal::airframe ALIAS hal_airframe)
-target_link_libraries(hal_airframe PUBLIC hal_api PRIVATE dpc::plant dpc::dpc)
+target_include_directories(hal_airframe PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/sim/include")
+target_link_libraries(hal_airframe PUBLIC hal_api dpc::sim PRIVATE dpc::dpc)
 dpc_set_warnings(hal_airframe)
 
 if(DPC_BOARD MATCHES "^mps2-")

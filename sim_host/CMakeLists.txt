@@ -1,10 +1,13 @@
-# Host side: plants, the paper scenario, and the dpc_sim study tool.
+# Host side: the study library (runs, reports, study files), dpc_sim, the benchmarks.
+# The simulation module itself (sim/) is the header-only dpc::sim of the top level.
+find_package(nlohmann_json 3.11 REQUIRED)
 
-# The simulation library behind dpc_sim (also used by the tests).
-add_library(dpc_simlib STATIC src/simulation.cpp src/report.cpp src/cli.cpp)
-target_include_directories(dpc_simlib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(dpc_simlib PUBLIC dpc::plant dpc::dpc)
-dpc_set_warnings(dpc_simlib)
+# Runs a Study, writes its results, reads and writes study files (used by dpc_sim, the
+# benchmarks and the tests).
+add_library(dpc_study STATIC study/simulation.cpp study/report.cpp study/study_file.cpp study/csv_table.cpp)
+target_include_directories(dpc_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/study)
+target_link_libraries(dpc_study PUBLIC dpc::sim dpc::dpc PRIVATE nlohmann_json::nlohmann_json)
+dpc_set_warnings(dpc_study)
 
 # Debian's interpreter carries python3-matplotlib; another python3 earlier on PATH may not.
 find_program(DPC_PYTHON_EXECUTABLE NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -12,8 +15,14 @@ if(NOT DPC_PYTHON_EXECUTABLE)
   find_program(DPC_PYTHON_EXECUTABLE NAMES python3 REQUIRED)
 endif()
 
-add_executable(dpc_sim src/dpc_sim.cpp)
-target_link_libraries(dpc_sim PRIVATE dpc_simlib)
+# dpc_sim's command line, a library of its own so that the tests parse with it too.
+add_library(dpc_sim_cli STATIC dpc_sim/cli.cpp)
+target_include_directories(dpc_sim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dpc_sim)
+target_link_libraries(dpc_sim_cli PUBLIC dpc_study)
+dpc_set_warnings(dpc_sim_cli)
+
+add_executable(dpc_sim dpc_sim/dpc_sim.cpp)
+target_link_libraries(dpc_sim PRIVATE dpc_sim_cli)
 target_compile_definitions(dpc_sim PRIVATE
   DPC_PYTHON="${DPC_PYTHON_EXECUTABLE}"
   DPC_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot/plot_paper.py")
@@ -28,6 +37,6 @@ add_custom_target(paper
 
 # Host benchmarks (figures, not tests): sim_host/bench/run_bench.sh drives them.
 add_executable(dpc_bench bench/dpc_bench.cpp)
-target_link_libraries(dpc_bench PRIVATE dpc_simlib)
+target_link_libraries(dpc_bench PRIVATE dpc_study)
 target_include_directories(dpc_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bench)
 dpc_set_warnings(dpc_bench)

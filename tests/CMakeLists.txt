@@ -15,7 +15,7 @@ add_executable(dpc_tests
   test_reference_model.cpp
   c_api_from_c.c)
 target_include_directories(dpc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dpc_tests PRIVATE dpc::dpc dpc::core dpc_simlib doctest::doctest)
+target_link_libraries(dpc_tests PRIVATE dpc::dpc dpc::core dpc_sim_cli doctest::doctest)
 dpc_set_warnings(dpc_tests)
 add_test(NAME unit COMMAND dpc_tests)
 
@@ -24,7 +24,7 @@ add_test(NAME unit COMMAND dpc_tests)
 add_executable(dpc_no_malloc_tests test_no_malloc.cpp ${PROJECT_SOURCE_DIR}/core/src/dpc.cpp)
 target_include_directories(dpc_no_malloc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(dpc_no_malloc_tests PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/no_malloc_guard.hpp)
-target_link_libraries(dpc_no_malloc_tests PRIVATE dpc::core dpc::plant doctest::doctest)
+target_link_libraries(dpc_no_malloc_tests PRIVATE dpc::core dpc::sim doctest::doctest)
 add_test(NAME no_malloc COMMAND dpc_no_malloc_tests)
 
 # The command line contract of dpc_sim.

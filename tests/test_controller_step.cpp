@@ -7,9 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "discrete_plant.hpp"
+#include "sim/plant/discrete_plant.hpp"
 #include "dpc/feedforward.hpp"
-#include "paper_scenario.hpp"
 #include "support/paper_fixture.hpp"
 
 using namespace dpc;
@@ -27,9 +26,9 @@ template <typename Ctl>
 std::vector<Record> run_loop(Ctl &ctl, const ParamsD &p, long steps) {
     sim::DiscretePlant<double, 64> plant;
     plant.configure(p.A, p.B, p.trim_input, p.delay_steps, VecX::Zero());
-    const sim::PaperReference<double> ref{p.sample_period_s};
-    const sim::PaperDisturbance<double> dist{p.sample_period_s};
-    const long lead = p.mode == Mode::None ? 0 : p.delay_steps;
+    const sim::Reference<double> ref = test::paper_reference();
+    const sim::Disturbance<double> dist = test::paper_disturbance();
+    const long lead = reference_lead(p.mode, p.delay_steps);
     std::vector<Record> out;
     for (long k = 0; k < steps; ++k) {
         Record r;
@@ -128,13 +127,13 @@ TEST_CASE("without disturbance, classic predicts x(k+h) exactly") {
     VecX x0;
     x0 << 0.02, -0.01, 0.05, 0.1, -0.05, 0.02;
     plant.configure(p.A, p.B, p.trim_input, p.delay_steps, x0);
-    const sim::PaperReference<double> ref{p.sample_period_s};
-    const sim::PaperDisturbance<double> no_disturbance{p.sample_period_s, 0.0};
+    const sim::Reference<double> ref = test::paper_reference();
+    const sim::Disturbance<double> no_disturbance;  // d = 0
     std::vector<VecX> x, xp;
     for (long k = 0; k < 600; ++k) {
         x.push_back(plant.state());
         VecU u;
-        REQUIRE(ctl.step(plant.state(), ref.at_sample(k + p.delay_steps), nullptr, u) == Status::Ok);
+        REQUIRE(ctl.step(plant.state(), ref.at_sample(k + reference_lead(p.mode, p.delay_steps)), nullptr, u) == Status::Ok);
         xp.push_back(ctl.telemetry().xp);
         plant.advance(u, no_disturbance);
     }
@@ -228,7 +227,7 @@ TEST_CASE("with feedforward of a model-consistent reference, classic tracks it e
         REQUIRE(ctl.init(p) == Status::Ok);
         sim::DiscretePlant<double, 64> plant;
         plant.configure(p.A, p.B, p.trim_input, p.delay_steps, VecX::Zero());
-        const sim::PaperDisturbance<double> none{p.sample_period_s, 0.0};
+        const sim::Disturbance<double> none;  // d = 0
         double late_error = 0;
         for (long k = 0; k + p.delay_steps + 1 < static_cast<long>(xd.size()); ++k) {
             const VecX &x_ref = xd[static_cast<size_t>(k + p.delay_steps)];

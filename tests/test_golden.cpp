@@ -2,6 +2,7 @@
 // the 10 printed digits, the float C API within 1e-6, and the trim invariance of section 5.
 #include <doctest/doctest.h>
 
+#include "sim/paper_study.hpp"
 #include "simulation.hpp"
 #include "support/paper_fixture.hpp"
 
@@ -33,11 +34,10 @@ bool within_printed_digits(double a, double b) {
 }
 
 sim::SimResult run(Mode mode, sim::Precision precision, double counter_torque = 3.8) {
-    sim::SimOptions o;
-    o.mode = mode;
-    o.precision = precision;
-    o.counter_torque_N_m = counter_torque;
-    return sim::run_simulation(o);
+    sim::Study<double> s = sim::paper_study<double>();
+    s.controller.mode = mode;
+    s.model.C_mr = s.plant.heli.C_mr = counter_torque;
+    return sim::run_simulation(s, precision);
 }
 
 }  // namespace

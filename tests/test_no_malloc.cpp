@@ -16,8 +16,9 @@
 #include "dpc/controller.hpp"
 #include "dpc/dpc.h"
 #include "dpc/paper_config.hpp"
-#include "discrete_plant.hpp"
-#include "paper_scenario.hpp"
+#include "sim/paper_study.hpp"
+#include "sim/plant/discrete_plant.hpp"
+#include "sim/study_controller.hpp"
 
 namespace {
 
@@ -88,15 +89,17 @@ TEST_CASE("C API init and 2000 steps in every mode perform no allocation") {
     dpc_config_paper(&cfg);
     using Plant = dpc::sim::DiscretePlant<double, 64>;
     dpc::ControllerParams<double, 6, 3> p;
-    REQUIRE(dpc::paper_controller_params(dpc::paper_heli_params<double>(), dpc::Discretization::Euler, p) ==
-            dpc::Status::Ok);
-    const dpc::sim::PaperReference<double> reference{0.01};
-    const dpc::sim::PaperDisturbance<double> disturbance{0.01};
+    REQUIRE(dpc::sim::study_controller_params<double>(dpc::sim::paper_study<double>(), p) == dpc::Status::Ok);
+    const dpc::sim::Study<double> study = dpc::sim::paper_study<double>();
+    const dpc::sim::Reference<double> reference(study.reference, study.sample_period_s);
+    const dpc::sim::Disturbance<double> disturbance(study.disturbance, study.sample_period_s);
     for (int mode = 0; mode <= 4; ++mode) {
         CAPTURE(mode);
         cfg.mode = static_cast<dpc_mode_t>(mode);
         Plant plant;
-        REQUIRE(plant.configure(p.A, p.B, p.trim_input, 30, Plant::VecX::Zero()));
+        REQUIRE(plant.configure(p.A, p.B, p.trim_input, p.delay_steps, Plant::VecX::Zero()));
+        uint16_t lead = 0;
+        REQUIRE(dpc_reference_lead(cfg.mode, cfg.delay_steps, &lead) == DPC_OK);
         bool all_ok = true;
         long allocations = -1;
         {
@@ -104,7 +107,7 @@ TEST_CASE("C API init and 2000 steps in every mode perform no allocation") {
             all_ok &= dpc_init(&ctl, &cfg) == DPC_OK;
             float x[6], ref[6], ff[3] = {0}, u[3];
             for (long k = 0; k < 2000; ++k) {
-                const Plant::VecX xd = reference.at_sample(k + (mode == DPC_MODE_NONE ? 0 : 30));
+                const Plant::VecX xd = reference.at_sample(k + lead);
                 for (int i = 0; i < 6; ++i) {
                     x[i] = static_cast<float>(plant.state()(i));
                     ref[i] = static_cast<float>(xd(i));

@@ -10,9 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "discrete_plant.hpp"
+#include "sim/plant/discrete_plant.hpp"
 #include "dpc/feedforward.hpp"
-#include "paper_scenario.hpp"
 #include "support/paper_fixture.hpp"
 
 using namespace dpc;
@@ -148,9 +147,9 @@ void run_case(const Case &c) {
     REQUIRE(literal_plant.configure(p.A, p.B, p.trim_input, c.h, VecX::Zero()));
     ReferenceFeedforward<double, 6, 3> ff;
     REQUIRE(ff.configure(p.A, p.B));
-    const sim::PaperReference<double> ref{p.sample_period_s};
-    const sim::PaperDisturbance<double> dist{p.sample_period_s};
-    const long lead = c.mode == Mode::None ? 0 : c.h;
+    const sim::Reference<double> ref = test::paper_reference();
+    const sim::Disturbance<double> dist = test::paper_disturbance();
+    const long lead = reference_lead(c.mode, c.h);
     double worst = 0;
     for (long k = 0; k < 400; ++k) {
         if (c.reset_midway && k == 200) {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "portable_trig.hpp"
+#include "sim/portable_trig.hpp"
 
 using dpc::sim::scenario_cos;
 using dpc::sim::scenario_sin;

@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "cli.hpp"
-#include "continuous_plant.hpp"
-#include "discrete_plant.hpp"
-#include "paper_scenario.hpp"
 #include "report.hpp"
+#include "sim/paper_study.hpp"
+#include "sim/plant/continuous_plant.hpp"
+#include "sim/plant/discrete_plant.hpp"
 #include "simulation.hpp"
 #include "support/paper_fixture.hpp"
 
@@ -40,10 +40,9 @@ std::filesystem::path temp_dir(const std::string &name) {
 }  // namespace
 
 TEST_CASE("trajectory.csv has the exact header and values that read back bit for bit") {
-    SimOptions o;
+    Study<double> o = paper_study<double>();
     o.steps = 120;
-    o.precision = Precision::Double;
-    const SimResult r = run_simulation(o);
+    const SimResult r = run_simulation(o, Precision::Double);
     REQUIRE(r.samples.size() == 120);
     const auto path = (temp_dir("csv") / "trajectory.csv").string();
     REQUIRE(write_trajectory_csv(r, path));
@@ -72,9 +71,9 @@ TEST_CASE("trajectory.csv has the exact header and values that read back bit for
 }
 
 TEST_CASE("summary metrics equal a recomputation from the samples, in degrees") {
-    SimOptions o;
+    Study<double> o = paper_study<double>();
     o.steps = 1000;
-    const SimResult r = run_simulation(o);
+    const SimResult r = run_simulation(o, Precision::Float);
     const RunMetrics m = compute_metrics(r);
     double sum = 0, peak = 0, late_sum = 0;
     long late_n = 0;
@@ -96,10 +95,10 @@ TEST_CASE("summary metrics equal a recomputation from the samples, in degrees") 
 }
 
 TEST_CASE("the none controller is reported as diverged") {
-    SimOptions o;
-    o.mode = Mode::None;
+    Study<double> o = paper_study<double>();
+    o.controller.mode = Mode::None;
     o.steps = 3000;
-    const SimResult r = run_simulation(o);
+    const SimResult r = run_simulation(o, Precision::Float);
     CHECK(compute_metrics(r).diverged);
 }
 
@@ -121,7 +120,7 @@ TEST_CASE("the continuous plant agrees with the exact ZOH discretization under a
     x0 << 0.1, -0.05, 0.2, 0.3, -0.1, 0.05;
     REQUIRE(rk4.configure(A_c, B_c, trim, 0.01, 30, x0));
     REQUIRE(zoh.configure(A, B, trim, 30, x0));
-    const PaperDisturbance<double> none{0.01, 0.0};
+    const Disturbance<double> none;  // d = 0
     double worst = 0;
     for (long k = 0; k < 500; ++k) {
         const VecU u = -trim + VecU(0.01 * std::sin(0.05 * k), -0.005, 0.2 * std::cos(0.03 * k));
@@ -144,7 +143,7 @@ TEST_CASE("the continuous plant keeps the input for exactly h samples (0.3 s) be
     const VecU trim = trim_disturbance_input(paper_heli_params<double>());
     ContinuousPlant<double, 64> plant;
     REQUIRE(plant.configure(A_c, B_c, trim, 0.01, 30, VecX::Zero()));
-    const PaperDisturbance<double> none{0.01, 0.0};
+    const Disturbance<double> none;  // d = 0
     for (long k = 0; k < 31; ++k) {
         CHECK(plant.state().isZero(0));
         plant.advance(k == 0 ? VecU(VecU(0.01, 0, 0) - trim) : VecU(-trim), none);
@@ -158,7 +157,7 @@ TEST_CASE("the discrete plant keeps the input for exactly h samples before it ac
     const dpc::test::ParamsD p = dpc::test::paper_params();
     DiscretePlant<double, 64> plant;
     REQUIRE(plant.configure(p.A, p.B, p.trim_input, 30, VecX::Zero()));
-    const PaperDisturbance<double> none{0.01, 0.0};
+    const Disturbance<double> none;  // d = 0
     const VecU kick(0.01, 0, 0);
     for (long k = 0; k < 31; ++k) {
         CHECK(plant.state().isZero(0));  // the trim history -M_d exerts no net input
@@ -172,14 +171,16 @@ TEST_CASE("the command line parser accepts the documented flags and rejects anyt
     CHECK(parse_cli({"--controller", "dob-hold", "--steps", "500", "--precision", "double", "--feedforward", "--omega0",
                      "0.5", "--order", "1", "--mass", "8.2", "--plant", "continuous", "--out", "x"},
                     o) == "");
-    CHECK(o.sim.mode == Mode::DobHold);
-    CHECK(o.sim.steps == 500);
-    CHECK(o.sim.precision == Precision::Double);
-    CHECK(o.sim.feedforward);
-    CHECK(o.sim.omega0_rad_s == 0.5);
-    CHECK(o.sim.predictor_order == 1);
-    CHECK(o.sim.mass_kg == 8.2);
-    CHECK(o.sim.plant == PlantKind::Continuous);
+    const Study<double> &s = o.study.study;
+    CHECK(s.controller.mode == Mode::DobHold);
+    CHECK(s.steps == 500);
+    CHECK(o.precision == Precision::Double);
+    CHECK(s.controller.feedforward);
+    CHECK(s.controller.omega0_rad_s == 0.5);
+    CHECK(s.controller.predictor_order == 1);
+    CHECK(s.model.mass == 8.2);
+    CHECK(s.plant.heli.mass == 8.2);
+    CHECK(s.plant.kind == PlantKind::Continuous);
     CHECK(o.out_dir == "x");
     auto error = [](std::vector<std::string> args) {
         CliOptions c;

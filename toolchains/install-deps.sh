@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  cmake g++ make libeigen3-dev doctest-dev             # host build and tests
+  cmake g++ make libeigen3-dev doctest-dev nlohmann-json3-dev  # host build and tests
   python3 python3-numpy python3-matplotlib             # figures
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib  # Cortex-M builds
   qemu-system-arm                                      # firmware-in-the-loop on emulated M7/M4

@@ -8,6 +8,7 @@
 #include <new>
 #include <type_traits>
 
+#include "dpc/c_config.hpp"
 #include "dpc/controller.hpp"
 #include "dpc/discretize.hpp"
 #include "dpc/heli_model.hpp"
@@ -17,9 +18,8 @@ namespace {
 
 using Ctl = dpc::Controller<float, DPC_NX, DPC_NU, DPC_MAX_DELAY, DPC_MAX_ORDER>;
 using D = Ctl::D;
-using RowMajorXX = Eigen::Matrix<float, DPC_NX, DPC_NX, Eigen::RowMajor>;
-using RowMajorXU = Eigen::Matrix<float, DPC_NX, DPC_NU, Eigen::RowMajor>;
-using RowMajorUX = Eigen::Matrix<float, DPC_NU, DPC_NX, Eigen::RowMajor>;
+using dpc::raw_enum_value;
+using dpc::store_row_major;
 
 // A word that fresh or foreign storage is unlikely to hold; set only by a successful init.
 constexpr std::uint32_t kInitializedMagic = 0x44504331u;  // "DPC1"
@@ -63,42 +63,6 @@ Ctl *mutable_controller(dpc_t *self, const Lookup &found) {
 }
 
 dpc_status_t to_c(dpc::Status s) { return static_cast<dpc_status_t>(static_cast<int>(s)); }
-
-/// The integer a C caller stored in an enum field or argument. Read through the object's
-/// bytes: any int may arrive from C, and loading an out-of-range value as a C++ enum is
-/// undefined behaviour.
-template <typename Enum>
-int raw_enum_value(const Enum &e) {
-    std::underlying_type_t<Enum> v;
-    std::memcpy(&v, &e, sizeof v);
-    return static_cast<int>(v);
-}
-
-/// Any fixed-size matrix or vector into a row-major float array.
-template <typename Derived>
-void store_row_major(const Eigen::MatrixBase<Derived> &m, float *out) {
-    for (Eigen::Index i = 0; i < m.rows(); ++i)
-        for (Eigen::Index j = 0; j < m.cols(); ++j) out[i * m.cols() + j] = m(i, j);
-}
-
-Ctl::Params params_from(const dpc_config_t &cfg) {
-    Ctl::Params p;
-    p.sample_period_s = cfg.T;
-    p.delay_steps = cfg.delay_steps;
-    p.A = Eigen::Map<const RowMajorXX>(cfg.A);
-    p.B = Eigen::Map<const RowMajorXU>(cfg.B);
-    p.K = Eigen::Map<const RowMajorUX>(cfg.K);
-    p.L = Eigen::Map<const RowMajorUX>(cfg.L);
-    p.trim_input = Eigen::Map<const D::VecU>(cfg.Md);
-    p.predictor_order = cfg.predictor_order;
-    p.omega0_rad_s = cfg.omega0;
-    // An out-of-range mode is carried as its integer (dpc::Mode has an int underlying type)
-    // and rejected by the checks.
-    p.mode = static_cast<dpc::Mode>(raw_enum_value(cfg.mode));
-    p.u_min = Eigen::Map<const D::VecU>(cfg.u_min);
-    p.u_max = Eigen::Map<const D::VecU>(cfg.u_max);
-    return p;
-}
 
 dpc::HeliParams<float> heli_from(const dpc_heli_params_t &h) {
     return dpc::HeliParams<float>{h.Ixx, h.Iyy,  h.Izz,      h.Ixz,  h.K_beta,  h.I_beta,  h.gamma_beta,
@@ -151,6 +115,14 @@ dpc_status_t dpc_delay_steps(float delay_s, float T, uint16_t *delay_steps) {
     return DPC_OK;
 }
 
+dpc_status_t dpc_reference_lead(dpc_mode_t mode, uint16_t delay_steps, uint16_t *lead_steps) {
+    if (lead_steps == nullptr) return DPC_ERR_NULL_POINTER;
+    const int m = raw_enum_value(mode);
+    if (!dpc::is_valid_mode(m)) return DPC_ERR_MODE;
+    *lead_steps = static_cast<uint16_t>(dpc::reference_lead(static_cast<dpc::Mode>(m), delay_steps));
+    return DPC_OK;
+}
+
 void dpc_config_paper(dpc_config_t *cfg) {
     if (cfg == nullptr) return;
     Ctl::Params p;
@@ -158,20 +130,7 @@ void dpc_config_paper(dpc_config_t *cfg) {
         *cfg = dpc_config_t{};
         return;
     }
-    dpc_config_t c{};
-    c.T = p.sample_period_s;
-    c.delay_steps = static_cast<uint16_t>(p.delay_steps);
-    store_row_major(p.A, c.A);
-    store_row_major(p.B, c.B);
-    store_row_major(p.K, c.K);
-    store_row_major(p.L, c.L);
-    store_row_major(p.trim_input, c.Md);
-    c.predictor_order = static_cast<uint8_t>(p.predictor_order);
-    c.omega0 = p.omega0_rad_s;
-    c.mode = static_cast<dpc_mode_t>(static_cast<int>(p.mode));
-    store_row_major(p.u_min, c.u_min);
-    store_row_major(p.u_max, c.u_max);
-    *cfg = c;
+    *cfg = dpc::config_from_params(p);
 }
 
 size_t dpc_storage_size(void) { return sizeof(Storage); }
@@ -180,7 +139,7 @@ dpc_status_t dpc_init(dpc_t *self, const dpc_config_t *cfg) {
     if (cfg == nullptr) return DPC_ERR_NULL_POINTER;
     const Lookup found = look_up(self);
     if (found.why == DPC_ERR_NULL_POINTER || found.why == DPC_ERR_MISALIGNED) return found.why;
-    const Ctl::Params p = params_from(*cfg);
+    const Ctl::Params p = dpc::params_from_config(*cfg);
     if (Ctl *running = mutable_controller(self, found)) return to_c(running->init(p));  // unchanged on error
     const dpc::Status s = dpc::check_params<DPC_MAX_DELAY, DPC_MAX_ORDER>(p);
     if (!dpc::ok(s)) return to_c(s);  // fresh storage stays untouched

@@ -1,6 +1,8 @@
-// The paper scenario through the flight-control loop: the same source is the host stub
+// The paper study through the flight-control loop: the same source is the host stub
 // program (hal/host, options from the command line) and the target image (hal/mps2,
-// options fixed at build time by the FC_* definitions below).
+// options fixed at build time by the FC_* definitions below). The study (sim/paper_study.hpp)
+// is the one source of the controller's configuration, the simulated airframe and the
+// reference; the options override its mode, length and plant kind.
 #include <cstdlib>
 #include <cstring>
 
@@ -8,6 +10,9 @@
 #include "fc_loop.h"
 #include "hal/fmt.h"
 #include "hal/hal.h"
+#include "hal_sim/airframe.hpp"
+#include "sim/paper_study.hpp"
+#include "sim/study_controller.hpp"
 
 #ifndef FC_MODE
 #define FC_MODE DPC_MODE_PROPOSED
@@ -18,8 +23,8 @@
 #ifndef FC_LOG_ROWS
 #define FC_LOG_ROWS 0
 #endif
-#ifndef FC_PLANT
-#define FC_PLANT HAL_PLANT_DISCRETE
+#ifndef FC_PLANT_CONTINUOUS
+#define FC_PLANT_CONTINUOUS 0
 #endif
 #ifndef FC_INJECT_NAN_AT
 #define FC_INJECT_NAN_AT FC_NO_FAULT_INJECTION
@@ -36,7 +41,7 @@ struct Scenario {
     int mode = FC_MODE;
     uint32_t steps = FC_STEPS;
     int log_rows = FC_LOG_ROWS;
-    int plant = FC_PLANT;
+    bool continuous_plant = FC_PLANT_CONTINUOUS;
     uint32_t inject_nan_at = FC_INJECT_NAN_AT;
 };
 
@@ -61,7 +66,7 @@ bool parse(int argc, char **argv, Scenario &s) {
             s.steps = static_cast<uint32_t>(std::strtoul(v, nullptr, 10));
         } else if (std::strcmp(a, "--plant") == 0) {
             if (std::strcmp(v, "discrete") != 0 && std::strcmp(v, "continuous") != 0) return false;
-            s.plant = std::strcmp(v, "discrete") == 0 ? HAL_PLANT_DISCRETE : HAL_PLANT_CONTINUOUS;
+            s.continuous_plant = std::strcmp(v, "continuous") == 0;
         } else if (std::strcmp(a, "--inject-nan-at") == 0) {
             s.inject_nan_at = static_cast<uint32_t>(std::strtoul(v, nullptr, 10));
         } else {
@@ -81,7 +86,7 @@ void log_banner(const Scenario &s) {
     fmt_str(&f, " mode=");
     fmt_str(&f, dpc_mode_str(static_cast<dpc_mode_t>(s.mode)));
     fmt_str(&f, " plant=");
-    fmt_str(&f, s.plant == HAL_PLANT_DISCRETE ? "discrete" : "continuous");
+    fmt_str(&f, s.continuous_plant ? "continuous" : "discrete");
     fmt_str(&f, " steps=");
     fmt_u32(&f, s.steps);
     fmt_str(&f, " sizeof(dpc_t)=");
@@ -90,6 +95,14 @@ void log_banner(const Scenario &s) {
 }
 
 dpc_t g_controller;  // static storage: the firmware owns it, the library never allocates
+dpc::sim::Study<float> g_study;  // static: a few KiB of signal terms, kept off the stack
+
+void study_reference(void *study, uint32_t k, float x_d[6]) {
+    const dpc::sim::Study<float> &s = *static_cast<const dpc::sim::Study<float> *>(study);
+    const Eigen::Matrix<float, 6, 1> v =
+        dpc::sim::Reference<float>(s.reference, s.sample_period_s).at_sample(static_cast<long>(k));
+    for (int i = 0; i < 6; ++i) x_d[i] = v(i);
+}
 
 }  // namespace
 
@@ -106,13 +119,19 @@ int main(int argc, char **argv) {
     (void)argv;
 #endif
     log_banner(s);
+    g_study = dpc::sim::paper_study<float>();
+    g_study.controller.mode = static_cast<dpc::Mode>(s.mode);
+    g_study.plant.kind = s.continuous_plant ? dpc::sim::PlantKind::Continuous : dpc::sim::PlantKind::Discrete;
+    g_study.steps = static_cast<long>(s.steps);
     dpc_config_t cfg;
-    dpc_config_paper(&cfg);
-    cfg.mode = static_cast<dpc_mode_t>(s.mode);
-    const hal_airframe_t airframe = {static_cast<hal_plant_kind_t>(s.plant), cfg.T, cfg.delay_steps, 10.0f, 3.8f,
-                                     0.01f};
-    if (hal_init(&airframe) != 0) {
-        hal_log("hal_init failed");
+    uint16_t lead = 0;
+    if (!dpc::ok(dpc::sim::study_controller_config(g_study, cfg)) ||
+        dpc_reference_lead(cfg.mode, cfg.delay_steps, &lead) != DPC_OK) {
+        hal_log("the study's controller configuration is invalid");
+        return kExitBadSetup;
+    }
+    if (hal_sim_airframe_init(g_study) != 0) {
+        hal_log("hal_sim_airframe_init failed");
         return kExitBadSetup;
     }
     const dpc_status_t init = dpc_init(&g_controller, &cfg);
@@ -120,9 +139,7 @@ int main(int argc, char **argv) {
         hal_log(dpc_status_str(init));
         return kExitBadSetup;
     }
-    const fc_loop_options_t options = {s.steps, cfg.T,
-                                       static_cast<uint16_t>(s.mode == DPC_MODE_NONE ? 0 : cfg.delay_steps),
-                                       s.log_rows, s.inject_nan_at};
+    const fc_loop_options_t options = {s.steps, study_reference, &g_study, lead, s.log_rows, s.inject_nan_at};
     fc_loop_stats_t stats;
     fc_loop_run(&g_controller, &options, &stats);
     fc_loop_report(&stats);

@@ -14,13 +14,15 @@
 #include "baselines.hpp"
 #include "board/board.h"
 #include "copy_words.h"
-#include "discrete_plant.hpp"
+#include "sim/plant/discrete_plant.hpp"
 #include "dpc/controller.hpp"
 #include "dpc/dpc.h"
 #include "exact_count.h"
 #include "hal/fmt.h"
 #include "hal/hal.h"
-#include "paper_scenario.hpp"
+#include "hal_sim/airframe.hpp"
+#include "sim/paper_study.hpp"
+#include "sim/study_controller.hpp"
 
 #ifndef BENCH_STEPS
 #define BENCH_STEPS 10000
@@ -100,25 +102,36 @@ void nothing(void *) {}
 
 dpc_t g_live, g_saved;
 
+/// The paper study: the airframe's plant, the reference and (with its mode) the controller.
+dpc::sim::Study<float> g_study;
+
 void read_inputs(uint32_t k, uint16_t lead, float x[6], float x_ref[6]) {
-    static const dpc::sim::PaperReference<float> reference{0.01f};
     hal_read_state(x);
-    const Vec6 xd = reference.at_sample(static_cast<long>(k) + lead);
+    const Vec6 xd = dpc::sim::Reference<float>(g_study.reference, g_study.sample_period_s)
+                        .at_sample(static_cast<long>(k) + lead);
     for (int i = 0; i < 6; ++i) x_ref[i] = xd(i);
 }
 
-bool start_airframe(const dpc_config_t &cfg) {
-    const hal_airframe_t airframe = {HAL_PLANT_DISCRETE, cfg.T, cfg.delay_steps, 10.0f, 3.8f, 0.01f};
-    return hal_init(&airframe) == 0;
+bool start_airframe(const dpc_config_t &) { return hal_sim_airframe_init(g_study) == 0; }
+
+/// The study's controller configuration (the paper's: it cannot fail).
+void study_config(dpc_config_t &cfg) {
+    if (!dpc::ok(dpc::sim::study_controller_config(g_study, cfg))) hal_exit(1);
+}
+
+uint16_t lead_of(const dpc_config_t &cfg) {
+    uint16_t lead = 0;
+    if (dpc_reference_lead(cfg.mode, cfg.delay_steps, &lead) != DPC_OK) hal_exit(1);
+    return lead;
 }
 
 /// Every step of the paper scenario in `mode`, each counted exactly.
 void bench_mode(dpc_mode_t mode) {
     dpc_config_t cfg;
-    dpc_config_paper(&cfg);
+    study_config(cfg);
     cfg.mode = mode;
     if (!start_airframe(cfg) || dpc_init(&g_live, &cfg) != DPC_OK) hal_exit(1);
-    const uint16_t lead = mode == DPC_MODE_NONE ? 0 : cfg.delay_steps;
+    const uint16_t lead = lead_of(cfg);
     uint32_t accepted = 0, rejected = 0;
     for (uint32_t k = 0; k < BENCH_STEPS; ++k) {
         float x[6], x_ref[6], u[3];
@@ -142,10 +155,10 @@ void bench_mode(dpc_mode_t mode) {
 /// Deepest stack of one dpc_step beyond an empty call of the same shape (stack painting).
 void bench_stack() {
     dpc_config_t cfg;
-    dpc_config_paper(&cfg);
+    study_config(cfg);
     if (!start_airframe(cfg) || dpc_init(&g_live, &cfg) != DPC_OK) hal_exit(1);
     float x[6], x_ref[6], u[3];
-    read_inputs(0, cfg.delay_steps, x, x_ref);
+    read_inputs(0, lead_of(cfg), x, x_ref);
     StepCall call{&g_live, &g_saved, x, x_ref, u, DPC_OK};
     bench_call_t volatile empty = nothing, step = call_step;
     board_stack_paint();
@@ -182,12 +195,12 @@ void restore_baseline(void *c) {
 template <typename Impl>
 void bench_baseline(const char *name, Impl &live, Impl &saved) {
     dpc_config_t cfg;
-    dpc_config_paper(&cfg);
+    study_config(cfg);
     if (!start_airframe(cfg)) hal_exit(1);
     live.init(dpc::bench::paper_params<float>());
     for (uint32_t k = 0; k < BENCH_BASELINE_STEPS; ++k) {
         float x[6], x_ref[6];
-        read_inputs(k, cfg.delay_steps, x, x_ref);
+        read_inputs(k, lead_of(cfg), x, x_ref);
         saved = live;
         BaselineCall<Impl> call{&live, &saved, Eigen::Map<const Vec6>(x), Eigen::Map<const Vec6>(x_ref), Vec3::Zero()};
         g_counts[k] = bench_exact_instructions(call_baseline<Impl>, restore_baseline<Impl>, &call);
@@ -213,7 +226,7 @@ struct CApiCore {
     dpc_t ctl;
     void init(const dpc::ControllerParams<float, 6, 3> &) {
         dpc_config_t cfg;
-        dpc_config_paper(&cfg);
+        study_config(cfg);
         dpc_init(&ctl, &cfg);
     }
     Vec3 step(const Vec6 &x, const Vec6 &x_ref) {
@@ -269,13 +282,14 @@ void bench_scale_point(dpc_mode_t mode, int h) {
     }
     dpc::sim::DiscretePlant<float, kScaleCapacity> plant;
     plant.configure(p.A, p.B, p.trim_input, h, Vec6::Zero());
-    const dpc::sim::PaperReference<float> reference{0.01f};
-    const dpc::sim::PaperDisturbance<float> disturbance{0.01f};
+    const dpc::sim::Reference<float> reference(g_study.reference, g_study.sample_period_s);
+    const dpc::sim::Disturbance<float> disturbance(g_study.disturbance, g_study.sample_period_s);
     const long last = 2L * h + 2;
     uint32_t lo = UINT32_MAX, hi = 0, measured = 0;
     bool all_ok = true;
     for (long k = 0; k <= last; ++k) {
-        ScaleCall<Ctl> call{live, saved, plant.state(), reference.at_sample(k + h), Vec3::Zero(), dpc::Status::Ok};
+        ScaleCall<Ctl> call{live, saved, plant.state(), reference.at_sample(k + dpc::reference_lead(p.mode, h)),
+                            Vec3::Zero(), dpc::Status::Ok};
         if (k == 0 || k == h - 1 || k == h || k == last) {
             bench_copy_words(saved, live, sizeof(Ctl));
             const uint32_t n = bench_exact_instructions(call_scale<Ctl>, restore_scale<Ctl>, &call);
@@ -320,6 +334,7 @@ void log_sizeof() {
 }  // namespace
 
 int main() {
+    g_study = dpc::sim::paper_study<float>();
     Line().s("bench board ").s(DPC_BOARD_NAME).s(" opt ").s(BENCH_OPT).kv("sizeof_dpc_t", sizeof(dpc_t)).log();
     bench_exact_count_begin();
     if (!bench_exact_count_self_check()) {

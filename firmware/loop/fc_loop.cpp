@@ -6,7 +6,6 @@
 
 #include "hal/fmt.h"
 #include "hal/hal.h"
-#include "paper_scenario.hpp"
 
 namespace {
 
@@ -64,16 +63,16 @@ extern "C" void fc_loop_run(dpc_t *controller, const fc_loop_options_t *options,
     stats->first_rejection = DPC_OK;
     stats->step_cost_min = UINT32_MAX;
     stats->checksum = 2166136261u;
-    const dpc::sim::PaperReference<float> reference{options->sample_period_s};
     for (uint32_t tick = 0; tick < options->steps; ++tick) {
         float x[6], u[3];
         hal_read_state(x);
         const uint32_t k = hal_sample_index();
         if (k == options->inject_nan_at) x[1] = NAN;
-        const Eigen::Matrix<float, 6, 1> x_ref = reference.at_sample(static_cast<long>(k) + options->lead_steps);
+        float x_ref[6];
+        options->reference(options->reference_context, k + options->lead_steps, x_ref);
 
         const uint32_t t0 = hal_cycle_counter();
-        const dpc_status_t s = dpc_step(controller, x, x_ref.data(), nullptr, u);
+        const dpc_status_t s = dpc_step(controller, x, x_ref, nullptr, u);
         const uint32_t cost = hal_cycle_counter() - t0;
 
         hal_write_actuators(u);  // on a rejection u is the safe command

@@ -2,7 +2,7 @@
  * The flight-control loop: one source, built into the host stub (sim_host, hal/host) and
  * into the Cortex-M images (hal/mps2). It depends on dpc.h and hal.h only.
  *
- * Each tick k:  x(k) <- hal_read_state;  x_ref = x_d(k + lead);  dpc_step;
+ * Each tick k:  x(k) <- hal_read_state;  x_ref = x_d(k + lead) from the reference;  dpc_step;
  *               hal_write_actuators(u(k));  record;  hal_wait_tick.
  */
 #ifndef FC_LOOP_H
@@ -19,10 +19,15 @@ extern "C" {
 #define FC_NO_FAULT_INJECTION UINT32_MAX
 #define FC_EXIT_REJECTED 5 /**< exit status of a scenario in which dpc_step rejected a step */
 
+/** The flight's reference: writes x_d(k) [rad, rad/s] for sample k. On an aircraft this is
+ *  the guidance or the pilot's command; in the simulated flights, the study's reference. */
+typedef void (*fc_reference_fn)(void *context, uint32_t k, float x_d[6]);
+
 typedef struct {
     uint32_t steps;          /**< ticks to run */
-    float sample_period_s;   /**< [s] T of the reference x_d(k) (MODEL.md section 5) */
-    uint16_t lead_steps;     /**< reference lead: x_ref = x_d(k + lead), h, or 0 in mode none */
+    fc_reference_fn reference; /**< x_d(k), see fc_reference_fn */
+    void *reference_context; /**< passed to reference */
+    uint16_t lead_steps;     /**< [samples] x_ref = x_d(k + lead): dpc_reference_lead() of the controller */
     int log_rows;            /**< nonzero: one line per tick with x(k) and u(k) as exact float bits */
     uint32_t inject_nan_at;  /**< fault drill: x(k) is replaced by NaN at this tick */
 } fc_loop_options_t;

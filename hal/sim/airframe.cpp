@@ -1,20 +1,21 @@
-// The simulated airframe behind hal.h: the plants of sim_host/ in float, with the input
-// delay inside, the paper's disturbance, and one sample per hal_wait_tick(). Shared by the
-// host stub and the mps2 board, so both run the same plant code. No heap: one static
-// instance, as a board's driver state would be.
+// The simulated airframe behind hal.h: the plant of a study in float, with the input delay
+// inside, the study's disturbance, and one sample per hal_wait_tick(). Shared by the host
+// stub and the mps2 board, so both run the same plant code. No heap: one static instance,
+// as a board's driver state would be.
+#include "hal_sim/airframe.hpp"
+
 #include <cstdint>
 
 #include "dpc/dpc.h"
-#include "dpc/heli_model.hpp"
 #include "hal/hal.h"
-#include "paper_plant.hpp"
+#include "sim/study_plant.hpp"
 
 namespace {
 
 using D = dpc::HeliDims<float>;
 
 struct Airframe {
-    dpc::sim::PaperPlant<float, DPC_MAX_DELAY> plant;
+    dpc::sim::StudyPlant<float, DPC_MAX_DELAY> plant;
     D::VecU latched_u = D::VecU::Zero();
     bool ready = false;
 };
@@ -23,25 +24,15 @@ Airframe g_airframe;
 
 }  // namespace
 
-extern "C" {
-
-int hal_init(const hal_airframe_t *airframe) {
+int hal_sim_airframe_init(const dpc::sim::Study<float> &study) {
     g_airframe.ready = false;
-    if (airframe == nullptr) return -1;
-    if (airframe->plant != HAL_PLANT_DISCRETE && airframe->plant != HAL_PLANT_CONTINUOUS) return -1;
-    dpc::HeliParams<float> heli = dpc::paper_heli_params<float>();
-    heli.mass = airframe->mass_kg;
-    heli.C_mr = airframe->counter_torque_N_m;
-    const float T = airframe->sample_period_s;
-    const dpc::sim::PlantKind kind =
-        airframe->plant == HAL_PLANT_DISCRETE ? dpc::sim::PlantKind::Discrete : dpc::sim::PlantKind::Continuous;
-    const dpc::Status s = g_airframe.plant.configure(kind, heli, T, dpc::Discretization::Euler, airframe->delay_steps,
-                                                     dpc::sim::PaperDisturbance<float>{T, airframe->disturbance_amplitude});
-    if (!dpc::ok(s)) return -1;
-    g_airframe.latched_u = -dpc::trim_disturbance_input(heli);  // until the loop writes, the rotor holds trim
+    if (!dpc::ok(g_airframe.plant.configure(study))) return -1;
+    g_airframe.latched_u = -dpc::trim_disturbance_input(study.plant.heli);  // until the loop writes
     g_airframe.ready = true;
     return 0;
 }
+
+extern "C" {
 
 void hal_read_state(float x[6]) {
     const D::VecX &s = g_airframe.plant.state();
@@ -55,10 +46,5 @@ void hal_wait_tick(void) {
 }
 
 uint32_t hal_sample_index(void) { return static_cast<uint32_t>(g_airframe.plant.sample()); }
-
-void hal_true_disturbance(float d[3]) {
-    const D::VecU v = g_airframe.plant.disturbance(g_airframe.plant.sample());
-    for (int i = 0; i < 3; ++i) d[i] = v(i);
-}
 
 }  // extern "C"

@@ -16,16 +16,17 @@
 
 #include "dpc/controller_params.hpp"
 #include "dpc/disturbance_predictor.hpp"
-#include "dpc/paper_config.hpp"
+#include "sim/paper_study.hpp"
+#include "sim/study_controller.hpp"
 
 namespace dpc::bench {
 
-/// The configuration every implementation is benchmarked at: MODEL.md section 5 (proposed,
-/// h = 30, r = 2, Euler). It cannot fail for the paper's parameters.
+/// The configuration every implementation is benchmarked at: the paper study's controller
+/// (MODEL.md section 5: proposed, h = 30, r = 2, Euler). It cannot fail for the paper study.
 template <typename Scalar>
 ControllerParams<Scalar, 6, 3> paper_params() {
     ControllerParams<Scalar, 6, 3> p;
-    paper_controller_params(paper_heli_params<Scalar>(), Discretization::Euler, p);
+    sim::study_controller_params<Scalar>(sim::paper_study<Scalar>(), p);
     return p;
 }
 

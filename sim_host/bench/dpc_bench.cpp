@@ -23,8 +23,9 @@
 
 #include "baselines.hpp"
 #include "dpc/dpc.h"
-#include "discrete_plant.hpp"
-#include "paper_scenario.hpp"
+#include "sim/paper_study.hpp"
+#include "sim/plant/discrete_plant.hpp"
+#include "sim/study_controller.hpp"
 #include "simulation.hpp"
 
 namespace {
@@ -37,12 +38,12 @@ struct Inputs {
 
 /// x(k) and x_d(k + lead) of the closed-loop paper scenario in `mode` (float C API).
 Inputs record(Mode mode, long steps) {
-    dpc::sim::SimOptions o;
-    o.mode = mode;
-    o.steps = steps;
-    const dpc::sim::SimResult r = dpc::sim::run_simulation(o);
-    const dpc::sim::PaperReference<double> ref{0.01};
-    const long lead = mode == Mode::None ? 0 : 30;
+    dpc::sim::Study<double> study = dpc::sim::paper_study<double>();
+    study.controller.mode = mode;
+    study.steps = steps;
+    const dpc::sim::SimResult r = dpc::sim::run_simulation(study, dpc::sim::Precision::Float);
+    const dpc::sim::Reference<double> ref(study.reference, study.sample_period_s);
+    const long lead = dpc::sim::study_reference_lead(study);
     Inputs in;
     for (const dpc::sim::Sample &s : r.samples) {
         std::array<float, 6> x{}, xr{};
@@ -125,13 +126,14 @@ std::vector<std::array<float, 3>> closed_loop_commands(Impl &impl, long steps) {
     const auto p = dpc::bench::paper_params<double>();
     dpc::sim::DiscretePlant<double, 64> plant;
     plant.configure(p.A, p.B, p.trim_input, p.delay_steps, Eigen::Matrix<double, 6, 1>::Zero());
-    const dpc::sim::PaperReference<double> ref{0.01};
-    const dpc::sim::PaperDisturbance<double> dist{0.01};
+    const dpc::sim::Study<double> study = dpc::sim::paper_study<double>();
+    const dpc::sim::Reference<double> ref(study.reference, study.sample_period_s);
+    const dpc::sim::Disturbance<double> dist(study.disturbance, study.sample_period_s);
     std::vector<std::array<float, 3>> out;
     impl.reset();
     for (long k = 0; k < steps; ++k) {
         float x[6], xr[6], u[3];
-        const auto xd = ref.at_sample(k + p.delay_steps);
+        const auto xd = ref.at_sample(k + dpc::reference_lead(p.mode, p.delay_steps));
         for (int i = 0; i < 6; ++i) {
             x[i] = static_cast<float>(plant.state()(i));
             xr[i] = static_cast<float>(xd(i));

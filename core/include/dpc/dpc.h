@@ -13,13 +13,14 @@
  * Real-time class
  *   dpc_step, dpc_telemetry, dpc_safe_command: real-time, bounded and data-independent.
  *   dpc_init, dpc_reset, dpc_config_paper, dpc_heli_model, dpc_delay_steps: init-time.
+ *   dpc_status_str, dpc_mode_str, dpc_reference_lead: pure, callable any time.
  *
  * Typical loop (one period T):
  *     static dpc_t ctl;                       // static storage, no heap
  *     dpc_config_t cfg; dpc_config_paper(&cfg);
  *     if (dpc_init(&ctl, &cfg) != DPC_OK) { ... }
  *     for (;;) {
- *         read x(k); form x_ref = x_d(k + h);
+ *         read x(k); form x_ref = x_d(k + lead), lead from dpc_reference_lead();
  *         dpc_status_t s = dpc_step(&ctl, x, x_ref, NULL, u);
  *         apply u (also when s != DPC_OK: u then holds the documented safe command);
  *     }
@@ -135,6 +136,13 @@ dpc_status_t dpc_heli_model(const dpc_heli_params_t *params, float T, int zoh, f
  *  *delay_steps is not written. */
 dpc_status_t dpc_delay_steps(float delay_s, float T, uint16_t *delay_steps);
 
+/** [samples] How far ahead of the current sample k the reference passed to dpc_step must
+ *  be: x_ref = x_d(k + lead). lead = h (delay_steps) in every predicting mode, 0 in
+ *  DPC_MODE_NONE. The one home of this rule: loops should not write it themselves.
+ *  Errors: DPC_ERR_NULL_POINTER, DPC_ERR_MODE (not a dpc_mode_t value); on error
+ *  *lead_steps is not written. */
+dpc_status_t dpc_reference_lead(dpc_mode_t mode, uint16_t delay_steps, uint16_t *lead_steps);
+
 /** Bytes of opaque storage for one controller at the built capacity, a multiple of 16:
  *  120 B per delay sample (the A^i B table and three histories), 32 B per predictor term
  *  (two state buffers and two coefficient vectors) and the fixed part. The library checks
@@ -179,7 +187,8 @@ void dpc_reset(dpc_t *self);
 
 /** One control period at sample k.
  *    x      x(k), the measured state.
- *    x_ref  x_d(k+h), the desired state h samples ahead (x_d(k) in DPC_MODE_NONE).
+ *    x_ref  x_d(k + lead), the desired state lead = dpc_reference_lead() samples ahead:
+ *           x_d(k+h), or x_d(k) in DPC_MODE_NONE.
  *    u_ff   optional feedforward added before saturation (NULL for none).
  *    u_out  the command to apply now, trim included.
  *  On DPC_OK the controller has advanced one sample. On any error it has NOT advanced:

@@ -53,18 +53,42 @@ Scalar flap_stiffness_N_m_rad(const HeliParams<Scalar> &p) {
     return ((p.n_blades / Scalar(2)) * p.K_beta + rotor_thrust_N * p.h_R) / (Scalar(1) + p.S_beta * p.S_beta);
 }
 
+/// Ok, or BadModelParams with `culprit` (if not null) naming the first offending field as
+/// HeliParams spells it ("Ixz" for an inertia that is not positive definite, "K_beta" for a
+/// net negative hub spring).
 template <typename Scalar>
-Status validate_heli_params(const HeliParams<Scalar> &p) {
-    const Scalar all[] = {p.Ixx,   p.Iyy, p.Izz,      p.Ixz,  p.K_beta,  p.I_beta,  p.gamma_beta,
-                          p.S_beta, p.h_R, p.l_T, p.n_blades, p.mass, p.gravity, p.C_mr};
-    for (Scalar v : all)
-        if (!std::isfinite(v)) return Status::BadModelParams;
-    const bool inertia_positive_definite = p.Ixx > 0 && p.Iyy > 0 && p.Izz > 0 && p.Ixx * p.Izz > p.Ixz * p.Ixz;
-    const bool rotor_physical = p.K_beta > 0 && p.I_beta > 0 && p.gamma_beta > 0 && p.S_beta > 0 &&
-                                p.n_blades >= 1 && p.n_blades == std::floor(p.n_blades) && p.mass > 0 &&
-                                p.gravity >= 0 && p.l_T > 0;  // a blade count is a whole number
-    if (!inertia_positive_definite || !rotor_physical) return Status::BadModelParams;
-    if (!(flap_stiffness_N_m_rad(p) > 0)) return Status::BadModelParams;  // a net negative hub spring
+Status validate_heli_params(const HeliParams<Scalar> &p, const char **culprit = nullptr) {
+    struct Field {
+        const char *name;
+        Scalar value;
+        bool valid;
+    };
+    const Field fields[] = {
+        {"Ixx", p.Ixx, p.Ixx > 0},
+        {"Iyy", p.Iyy, p.Iyy > 0},
+        {"Izz", p.Izz, p.Izz > 0},
+        {"Ixz", p.Ixz, p.Ixx * p.Izz > p.Ixz * p.Ixz},  // the inertia tensor is positive definite
+        {"K_beta", p.K_beta, p.K_beta > 0},
+        {"I_beta", p.I_beta, p.I_beta > 0},
+        {"gamma_beta", p.gamma_beta, p.gamma_beta > 0},
+        {"S_beta", p.S_beta, p.S_beta > 0},
+        {"h_R", p.h_R, true},
+        {"l_T", p.l_T, p.l_T > 0},
+        {"n_blades", p.n_blades, p.n_blades >= 1 && p.n_blades == std::floor(p.n_blades)},  // a whole number
+        {"mass", p.mass, p.mass > 0},
+        {"gravity", p.gravity, p.gravity >= 0},
+        {"C_mr", p.C_mr, true},
+    };
+    for (const Field &f : fields) {
+        if (!std::isfinite(f.value) || !f.valid) {
+            if (culprit != nullptr) *culprit = f.name;
+            return Status::BadModelParams;
+        }
+    }
+    if (!(flap_stiffness_N_m_rad(p) > 0)) {  // a net negative hub spring
+        if (culprit != nullptr) *culprit = "K_beta";
+        return Status::BadModelParams;
+    }
     return Status::Ok;
 }
 

@@ -16,6 +16,11 @@ constexpr bool is_valid_mode(int m) { return m >= 0 && m <= 4; }
 /// Does the mode correct the prediction with its own past error (eq. (29))?
 constexpr bool uses_prediction_correction(Mode m) { return m == Mode::Proposed || m == Mode::Corrected; }
 
+/// [samples] How far ahead the reference the law acts on must be: the law wants x_d(k + h),
+/// the state the prediction is about; mode None predicts nothing and wants x_d(k)
+/// (MODEL.md section 7, correction 7, and section 4). The one home of this rule.
+constexpr int reference_lead(Mode m, int delay_steps) { return m == Mode::None ? 0 : delay_steps; }
+
 constexpr const char *mode_name(Mode m) {
     switch (m) {
         case Mode::Proposed: return "proposed";

@@ -2,6 +2,7 @@
 // dpc_config_paper() and the host tools' double-precision runs both build from here.
 #pragma once
 
+#include "dpc/config_check.hpp"
 #include "dpc/controller_params.hpp"
 #include "dpc/discretize.hpp"
 #include "dpc/heli_model.hpp"
@@ -11,8 +12,7 @@ namespace dpc {
 template <typename Scalar>
 struct PaperSettings {
     static constexpr Scalar sample_period_s = Scalar(0.01);  ///< [s] T
-    static constexpr Scalar delay_s = Scalar(0.3);           ///< [s] h_c
-    static constexpr int delay_steps = 30;                   ///< h = h_c / T
+    static constexpr Scalar delay_s = Scalar(0.3);           ///< [s] h_c (h = h_c / T = 30 samples)
     static constexpr int predictor_order = 2;                ///< r
     static constexpr Scalar omega0_rad_s = Scalar(0.35);     ///< [rad/s]
 };
@@ -37,6 +37,20 @@ typename HeliDims<Scalar>::MatUX paper_observer_gain() {
     return L;
 }
 
+/// The paper's controller choices (Table II's gains, the predictor, proposed mode, no input
+/// limits) into `out`; the model, T and h are not touched.
+template <typename Scalar>
+void paper_controller_choices(ControllerParams<Scalar, 6, 3> &out) {
+    using S = PaperSettings<Scalar>;
+    out.K = paper_feedback_gain<Scalar>();
+    out.L = paper_observer_gain<Scalar>();
+    out.predictor_order = S::predictor_order;
+    out.omega0_rad_s = S::omega0_rad_s;
+    out.mode = Mode::Proposed;
+    out.u_min = no_input_limit<Scalar, 3>(false);
+    out.u_max = no_input_limit<Scalar, 3>(true);
+}
+
 /// Controller parameters of Sec. IV for the helicopter `heli` (proposed mode, no limits).
 /// Returns the model's status (BadModelParams etc.); `out` is complete only on Ok.
 template <typename Scalar>
@@ -49,16 +63,11 @@ Status paper_controller_params(const HeliParams<Scalar> &heli, Discretization me
     if (!ok(model)) return model;
     const Status s = discretize<Scalar, 6, 3>(A_c, B_c, S::sample_period_s, method, out.A, out.B);
     if (!ok(s)) return s;
+    const Status delay = delay_steps_from_seconds(S::delay_s, S::sample_period_s, out.delay_steps);
+    if (!ok(delay)) return delay;
     out.sample_period_s = S::sample_period_s;
-    out.delay_steps = S::delay_steps;
-    out.K = paper_feedback_gain<Scalar>();
-    out.L = paper_observer_gain<Scalar>();
     out.trim_input = trim_disturbance_input(heli);
-    out.predictor_order = S::predictor_order;
-    out.omega0_rad_s = S::omega0_rad_s;
-    out.mode = Mode::Proposed;
-    out.u_min = no_input_limit<Scalar, 3>(false);
-    out.u_max = no_input_limit<Scalar, 3>(true);
+    paper_controller_choices(out);
     return Status::Ok;
 }
 

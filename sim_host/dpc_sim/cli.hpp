@@ -1,16 +1,18 @@
-// Command line of dpc_sim. Parsing is strict: an unknown flag or a malformed value is a
-// one-line error (the caller exits with 2).
+// Command line of dpc_sim. Parsing is strict: an unknown flag, a malformed value or a bad
+// study file is a one-line error (the caller exits with 2).
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "simulation.hpp"
+#include "study_file.hpp"
 
 namespace dpc::sim {
 
 struct CliOptions {
-    SimOptions sim;
+    LoadedStudy study;  ///< the paper study, or --config's, with the flags applied
+    Precision precision = Precision::Float;
     std::string out_dir;
     bool compare = false;
     bool plots = true;

@@ -5,16 +5,14 @@
 
 #include "dpc/controller.hpp"
 #include "dpc/dpc.h"
-#include "dpc/feedforward.hpp"
-#include "dpc/heli_model.hpp"
-#include "dpc/paper_config.hpp"
-#include "paper_plant.hpp"
-#include "paper_scenario.hpp"
+#include "sim/study_controller.hpp"
+#include "sim/study_plant.hpp"
 
 namespace dpc::sim {
 
 const char *precision_name(Precision p) { return p == Precision::Float ? "float" : "double"; }
 const char *plant_name(PlantKind p) { return p == PlantKind::Discrete ? "discrete" : "continuous"; }
+const char *discretization_name(Discretization d) { return d == Discretization::Euler ? "euler" : "zoh"; }
 
 namespace {
 
@@ -30,6 +28,7 @@ struct Telemetry {
 class ControllerUnderTest {
 public:
     virtual ~ControllerUnderTest() = default;
+    virtual Status init_status() const = 0;
     virtual Status step(const D::VecX &x, const D::VecX &x_ref, const D::VecU *u_ff, D::VecU &u) = 0;
     virtual Telemetry telemetry() const = 0;
 };
@@ -37,8 +36,12 @@ public:
 /// Double precision, straight through the C++ core.
 class CoreController final : public ControllerUnderTest {
 public:
-    explicit CoreController(const ParamsD &p) : status_(ctl_.init(p)) {}
-    Status init_status() const { return status_; }
+    explicit CoreController(const Study<double> &s) {
+        ParamsD p;
+        status_ = study_controller_params<double>(s, p);
+        if (ok(status_)) status_ = ctl_.init(p);
+    }
+    Status init_status() const override { return status_; }
     Status step(const D::VecX &x, const D::VecX &x_ref, const D::VecU *u_ff, D::VecU &u) override {
         return ctl_.step(x, x_ref, u_ff, u);
     }
@@ -55,21 +58,12 @@ private:
 /// Single precision, through the C API exactly as firmware calls it.
 class CApiController final : public ControllerUnderTest {
 public:
-    CApiController(const SimOptions &o, double model_mass_kg) {
-        dpc_heli_params_t heli;
-        dpc_heli_params_paper(&heli);
-        heli.mass = static_cast<float>(model_mass_kg);
-        heli.C_mr = static_cast<float>(o.counter_torque_N_m);
+    explicit CApiController(const Study<double> &s) {
         dpc_config_t cfg;
-        dpc_config_paper(&cfg);
-        const int zoh = o.discretization == Discretization::ZeroOrderHold;
-        status_ = static_cast<Status>(dpc_heli_model(&heli, cfg.T, zoh, cfg.A, cfg.B, cfg.Md));
-        cfg.mode = static_cast<dpc_mode_t>(static_cast<int>(o.mode));
-        cfg.omega0 = static_cast<float>(o.omega0_rad_s);
-        cfg.predictor_order = static_cast<uint8_t>(o.predictor_order < 0 ? 255 : o.predictor_order);
+        status_ = study_controller_config(s, cfg);
         if (ok(status_)) status_ = static_cast<Status>(dpc_init(&ctl_, &cfg));
     }
-    Status init_status() const { return status_; }
+    Status init_status() const override { return status_; }
     Status step(const D::VecX &x, const D::VecX &x_ref, const D::VecU *u_ff, D::VecU &u) override {
         float xf[6], rf[6], ff[3], uf[3];
         for (int i = 0; i < 6; ++i) {
@@ -102,68 +96,52 @@ private:
     Status status_ = Status::Ok;
 };
 
-HeliParams<double> heli_with(double mass_kg, double counter_torque_N_m) {
-    HeliParams<double> p = paper_heli_params<double>();
-    p.mass = mass_kg;
-    p.C_mr = counter_torque_N_m;
-    return p;
-}
-
 template <typename A>
 void copy_to(std::array<double, A::RowsAtCompileTime> &out, const A &v) {
     for (int i = 0; i < A::RowsAtCompileTime; ++i) out[static_cast<size_t>(i)] = v(i);
 }
 
+std::unique_ptr<ControllerUnderTest> make_controller(const Study<double> &s, Precision precision) {
+    if (precision == Precision::Double) return std::make_unique<CoreController>(s);
+    return std::make_unique<CApiController>(s);
+}
+
 }  // namespace
 
-SimResult run_simulation(const SimOptions &o) {
+SimResult run_simulation(const Study<double> &s, Precision precision) {
     SimResult r;
-    r.options = o;
-    ParamsD params;
-    r.init_status = paper_controller_params(heli_with(o.mass_kg, o.counter_torque_N_m), o.discretization, params);
-    if (!ok(r.init_status)) return r;
-    params.mode = o.mode;
-    params.omega0_rad_s = o.omega0_rad_s;
-    params.predictor_order = o.predictor_order;
-    r.delay_steps = params.delay_steps;
-    r.sample_period_s = params.sample_period_s;
-
-    std::unique_ptr<ControllerUnderTest> ctl;
-    if (o.precision == Precision::Double) {
-        auto c = std::make_unique<CoreController>(params);
-        r.init_status = c->init_status();
-        ctl = std::move(c);
-    } else {
-        auto c = std::make_unique<CApiController>(o, o.mass_kg);
-        r.init_status = c->init_status();
-        ctl = std::move(c);
-    }
+    r.study = s;
+    r.precision = precision;
+    r.init_status = study_delay_steps<double>(s, r.delay_steps);
     if (!ok(r.init_status)) return r;
 
-    const double plant_mass = o.plant_mass_kg > 0 ? o.plant_mass_kg : o.mass_kg;
-    auto plant = std::make_unique<PaperPlant<double, DPC_MAX_DELAY>>();
-    r.init_status = plant->configure(o.plant, heli_with(plant_mass, o.counter_torque_N_m), params.sample_period_s,
-                                     o.discretization, params.delay_steps, PaperDisturbance<double>{params.sample_period_s});
+    const std::unique_ptr<ControllerUnderTest> ctl = make_controller(s, precision);
+    r.init_status = ctl->init_status();
+    if (!ok(r.init_status)) return r;
+
+    auto plant = std::make_unique<StudyPlant<double, DPC_MAX_DELAY>>();
+    r.init_status = plant->configure(s);
     if (!ok(r.init_status)) return r;
 
     ReferenceFeedforward<double, 6, 3> ff;
-    if (o.feedforward && !ff.configure(params.A, params.B)) {
-        r.init_status = Status::NonFiniteConfig;
-        return r;
+    if (s.controller.feedforward) {
+        ParamsD model;
+        r.init_status = study_controller_params<double>(s, model);
+        if (ok(r.init_status) && !ff.configure(model.A, model.B)) r.init_status = Status::NonFiniteConfig;
+        if (!ok(r.init_status)) return r;
     }
-    const PaperReference<double> ref{params.sample_period_s};
-    // The law acts on x_d(k+h); without prediction (mode none) on x_d(k).
-    const long lead = o.mode == Mode::None ? 0 : params.delay_steps;
+    const Reference<double> ref(s.reference, s.sample_period_s);
+    const long lead = reference_lead(s.controller.mode, r.delay_steps);
 
-    r.samples.reserve(static_cast<size_t>(o.steps > 0 ? o.steps : 0));
-    for (long k = 0; k < o.steps; ++k) {
+    r.samples.reserve(static_cast<size_t>(s.steps > 0 ? s.steps : 0));
+    for (long k = 0; k < s.steps; ++k) {
         const D::VecX x = plant->state();
         const D::VecX x_ref = ref.at_sample(k + lead);
         D::VecU u_ff, u;
-        if (o.feedforward) u_ff = ff.input(ref.at_sample(k + lead + 1), x_ref);
-        const Status s = ctl->step(x, x_ref, o.feedforward ? &u_ff : nullptr, u);
-        if (!ok(s)) {
-            r.stop_status = s;
+        if (s.controller.feedforward) u_ff = ff.input(ref.at_sample(k + lead + 1), x_ref);
+        const Status st = ctl->step(x, x_ref, s.controller.feedforward ? &u_ff : nullptr, u);
+        if (!ok(st)) {
+            r.stop_status = st;
             r.stopped_at = k;
             r.stop_reason = "the controller rejected the step";
             break;
@@ -171,7 +149,7 @@ SimResult run_simulation(const SimOptions &o) {
         const Telemetry t = ctl->telemetry();
         Sample row;
         row.k = k;
-        row.t_s = params.sample_period_s * static_cast<double>(k);
+        row.t_s = s.sample_period_s * static_cast<double>(k);
         copy_to(row.x, x);
         copy_to(row.x_d, ref.at_sample(k));
         copy_to(row.u, u);

@@ -1,4 +1,4 @@
-// dpc_sim: the paper's Sec. IV study on the host (see --help).
+// dpc_sim: a study on the host, by default the paper's Sec. IV study (see --help).
 #include <spawn.h>
 #include <sys/wait.h>
 
@@ -12,6 +12,7 @@
 #include "cli.hpp"
 #include "report.hpp"
 #include "simulation.hpp"
+#include "study_file.hpp"
 
 extern char **environ;
 
@@ -24,22 +25,29 @@ constexpr int kExitWriteFailed = 1;
 constexpr int kExitUsage = 2;
 
 void print_line(const SimResult &r, const RunMetrics &m) {
-    std::printf("%-10s %-6s rms [deg] phi %.4g theta %.4g psi %.4g", dpc::mode_name(r.options.mode),
-                precision_name(r.options.precision), m.whole.rms_deg[0], m.whole.rms_deg[1], m.whole.rms_deg[2]);
+    std::printf("%-10s %-6s rms [deg] phi %.4g theta %.4g psi %.4g", dpc::mode_name(r.study.controller.mode),
+                precision_name(r.precision), m.whole.rms_deg[0], m.whole.rms_deg[1], m.whole.rms_deg[2]);
     if (m.last.samples > 0)
         std::printf(" | last 60%% %.4g %.4g %.4g", m.last.rms_deg[0], m.last.rms_deg[1], m.last.rms_deg[2]);
     std::printf("%s\n", m.diverged ? "  (diverges)" : "");
 }
 
+bool write_text(const fs::path &path, const std::string &text) {
+    std::FILE *f = std::fopen(path.c_str(), "w");
+    if (f == nullptr) return false;
+    const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+    return std::fclose(f) == 0 && written;
+}
+
 /// Runs one controller into dir. Returns the exit status (0 ok).
-int run_one(const SimOptions &o, const fs::path &dir, RunMetrics &metrics) {
+int run_one(const LoadedStudy &study, Precision precision, const fs::path &dir, RunMetrics &metrics) {
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) {
         std::fprintf(stderr, "dpc_sim: error: cannot create %s: %s\n", dir.c_str(), ec.message().c_str());
         return kExitWriteFailed;
     }
-    const SimResult r = run_simulation(o);
+    const SimResult r = run_simulation(study.study, precision);
     if (!dpc::ok(r.init_status)) {
         std::fprintf(stderr, "dpc_sim: error: configuration rejected: %s\n", dpc::status_string(r.init_status));
         return kExitUsage;
@@ -47,7 +55,8 @@ int run_one(const SimOptions &o, const fs::path &dir, RunMetrics &metrics) {
     metrics = compute_metrics(r);
     const std::string csv = (dir / "trajectory.csv").string(), json = (dir / "summary.json").string();
     const std::string prediction = (dir / "prediction.csv").string();
-    if (!write_trajectory_csv(r, csv) || !write_summary_json(r, metrics, json) || !write_prediction_csv(r, prediction)) {
+    if (!write_trajectory_csv(r, csv) || !write_summary_json(r, metrics, json) || !write_prediction_csv(r, prediction) ||
+        !write_text(dir / "study.json", study_to_json(study))) {
         std::fprintf(stderr, "dpc_sim: error: cannot write the results in %s\n", dir.c_str());
         return kExitWriteFailed;
     }
@@ -87,15 +96,15 @@ int run(int argc, char **argv) {
     const fs::path out = cli.out_dir;
     if (!cli.compare) {
         RunMetrics m;
-        return run_one(cli.sim, out, m);
+        return run_one(cli.study, cli.precision, out, m);
     }
     std::vector<ComparisonEntry> entries;
     for (dpc::Mode mode : {dpc::Mode::Proposed, dpc::Mode::DobHold, dpc::Mode::Corrected, dpc::Mode::Classic,
                            dpc::Mode::None}) {
-        SimOptions o = cli.sim;
-        o.mode = mode;
+        LoadedStudy s = cli.study;
+        s.study.controller.mode = mode;
         ComparisonEntry e{dpc::mode_name(mode), {}};
-        if (const int rc = run_one(o, out / e.controller, e.metrics)) return rc;
+        if (const int rc = run_one(s, cli.precision, out / e.controller, e.metrics)) return rc;
         entries.push_back(e);
     }
     if (!write_comparison(entries, (out / "comparison.md").string(), (out / "comparison.csv").string())) {

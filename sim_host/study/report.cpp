@@ -96,7 +96,7 @@ std::string json_number(double v) {
 RunMetrics compute_metrics(const SimResult &r) {
     RunMetrics m;
     m.whole = metrics_over(r.samples, 0);
-    m.last = metrics_over(r.samples, static_cast<long>(std::ceil(0.4 * static_cast<double>(r.options.steps))));
+    m.last = metrics_over(r.samples, static_cast<long>(std::ceil(0.4 * static_cast<double>(r.study.steps))));
     m.diverged = r.stopped_at >= 0;
     for (double e : m.whole.max_deg) m.diverged |= !(e <= kDivergedDeg);
     return m;
@@ -122,7 +122,7 @@ bool write_trajectory_csv(const SimResult &r, const std::string &path) {
 bool write_summary_json(const SimResult &r, const RunMetrics &m, const std::string &path) {
     File out(path);
     if (out.get() == nullptr) return false;
-    const SimOptions &o = r.options;
+    const Study<double> &st = r.study;
     std::string final_state = "null";
     if (!r.samples.empty()) {
         const Sample &s = r.samples.back();
@@ -155,12 +155,12 @@ bool write_summary_json(const SimResult &r, const RunMetrics &m, const std::stri
                  "  \"tracking_error_last_60_percent\": %s,\n"
                  "  \"final\": %s\n"
                  "}\n",
-                 mode_name(o.mode), precision_name(o.precision), plant_name(o.plant),
-                 o.discretization == Discretization::Euler ? "euler" : "zoh", o.steps, r.samples.size(),
-                 json_number(r.sample_period_s).c_str(), r.delay_steps, o.predictor_order,
-                 json_number(o.omega0_rad_s).c_str(), json_number(o.mass_kg).c_str(),
-                 json_number(o.plant_mass_kg > 0 ? o.plant_mass_kg : o.mass_kg).c_str(),
-                 json_number(o.counter_torque_N_m).c_str(), o.feedforward ? "true" : "false",
+                 mode_name(st.controller.mode), precision_name(r.precision), plant_name(st.plant.kind),
+                 discretization_name(st.discretization), st.steps, r.samples.size(),
+                 json_number(st.sample_period_s).c_str(), r.delay_steps, st.controller.predictor_order,
+                 json_number(st.controller.omega0_rad_s).c_str(), json_number(st.model.mass).c_str(),
+                 json_number(st.plant.heli.mass).c_str(), json_number(st.model.C_mr).c_str(),
+                 st.controller.feedforward ? "true" : "false",
                  status_string(r.init_status), status_string(r.stop_status), r.stopped_at, r.stop_reason,
                  m.diverged ? "true" : "false", json_metrics(m.whole).c_str(), json_metrics(m.last).c_str(),
                  final_state.c_str());

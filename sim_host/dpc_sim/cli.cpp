@@ -1,0 +1,193 @@
+#include "cli.hpp"
+
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <optional>
+
+#include "sim/paper_study.hpp"
+
+namespace dpc::sim {
+
+const char *const kUsage =
+    "usage: dpc_sim [--config FILE.json] [study flags] [--precision float|double] --out DIR\n"
+    "       dpc_sim --compare [same options, no --controller] --out DIR\n"
+    "\n"
+    "Runs a study: by default the paper's Sec. IV scenario (T = 0.01 s, h = 30, 100 s), or\n"
+    "the scenario file given by --config, with the study flags below overriding its fields.\n"
+    "Writes DIR/trajectory.csv, DIR/summary.json, DIR/prediction.csv (chi, xp) and\n"
+    "DIR/study.json (the study as run: dpc_sim --config DIR/study.json reruns it). --compare\n"
+    "runs all five controllers into DIR/<controller>/, writes DIR/comparison.{md,csv} and the\n"
+    "figures DIR/fig*.png.\n"
+    "\n"
+    "  --config FILE      study file (JSON, see README \"Scenario files\"); read first, the\n"
+    "                     other flags override it wherever they stand\n"
+    "  --controller C     controller mode: proposed, dob-hold, corrected, classic, none\n"
+    "  --steps N          samples to simulate, 1..1000000 (the run is kept in memory)\n"
+    "  --precision P      float: the C API (libdpc); double: the C++ core (default float)\n"
+    "  --feedforward      add u_ff(k+h) = B^+ (x_d(k+h+1) - A x_d(k+h))\n"
+    "  --omega0 W         predictor pole omega0 [rad/s]\n"
+    "  --order R          predictor order r\n"
+    "  --delay S          input delay [s] of controller (h_c) and plant together\n"
+    "  --mass KG          helicopter mass in model and plant [kg]\n"
+    "  --counter-torque N main-rotor counter torque C_mr, a known trim, in model and plant [N m]\n"
+    "  --discretization D euler (the paper's) or zoh, for the model and the discrete plant\n"
+    "  --plant K          discrete: the model of MODEL.md section 2;\n"
+    "                     continuous: eq. (1) by RK4 at T/10, ZOH inputs, exact delay\n"
+    "  --plant-mass KG    plant mass only, for a model-mismatch run [kg]\n"
+    "  --plant-delay S    the plant's true input delay only [s]; a fraction of a sample is\n"
+    "                     a blend of two inputs (discrete) or exact (continuous)\n"
+    "  --plant-input-gain G  factor on the plant's input matrix only (actuator effectiveness)\n"
+    "  --no-plots         --compare without the figures\n"
+    "  --out DIR          output directory (created if missing)\n"
+    "  --help             this text\n"
+    "\n"
+    "Flags apply in this order, whatever their position: --config; then the flags that set\n"
+    "model and plant together (--delay, --mass, --counter-torque, --discretization); then\n"
+    "the plant-only flags; then the controller's and --steps.\n"
+    "\n"
+    "Exit status: 0 done, 1 could not write the results or plot, 2 bad command line, study\n"
+    "file or configuration.\n";
+
+namespace {
+
+/// strtod and strtol skip leading white space; a value with white space on either side is
+/// rejected on both sides alike.
+bool starts_like_a_number(const std::string &s) {
+    return !s.empty() && !std::isspace(static_cast<unsigned char>(s.front()));
+}
+
+bool parse_double(const std::string &s, double &v) {
+    if (!starts_like_a_number(s)) return false;
+    char *end = nullptr;
+    errno = 0;
+    v = std::strtod(s.c_str(), &end);
+    return errno == 0 && end == s.c_str() + s.size() && std::isfinite(v);
+}
+
+bool parse_long(const std::string &s, long lo, long hi, long &v) {
+    if (!starts_like_a_number(s)) return false;
+    char *end = nullptr;
+    errno = 0;
+    v = std::strtol(s.c_str(), &end, 10);
+    return errno == 0 && end == s.c_str() + s.size() && v >= lo && v <= hi;
+}
+
+bool parse_mode(const std::string &s, Mode &m) {
+    for (int i = 0; i <= 4; ++i) {
+        if (s == mode_name(static_cast<Mode>(i))) {
+            m = static_cast<Mode>(i);
+            return true;
+        }
+    }
+    return false;
+}
+
+/// The study flags, applied in their groups' order (see kUsage).
+enum class Group { ModelAndPlant, PlantOnly, Controller };
+struct Override {
+    Group group;
+    std::function<void(Study<double> &)> apply;
+};
+
+}  // namespace
+
+std::string parse_cli(const std::vector<std::string> &args, CliOptions &out) {
+    bool have_controller = false;
+    std::optional<std::string> config;
+    std::vector<Override> overrides;
+    auto later = [&](Group g, std::function<void(Study<double> &)> f) { overrides.push_back({g, std::move(f)}); };
+    for (size_t i = 0; i < args.size(); ++i) {
+        const std::string &flag = args[i];
+        auto value = [&](std::string &v) -> bool {
+            if (i + 1 >= args.size()) return false;
+            v = args[++i];
+            return true;
+        };
+        std::string v;
+        double number = 0;
+        long integer = 0;
+        if (flag == "--help" || flag == "-h") {
+            out.help = true;
+        } else if (flag == "--compare") {
+            out.compare = true;
+        } else if (flag == "--no-plots") {
+            out.plots = false;
+        } else if (flag == "--config") {
+            if (!value(v) || v.empty()) return "--config needs a study file (JSON)";
+            if (config) return "--config given twice";
+            config = v;
+        } else if (flag == "--feedforward") {
+            later(Group::Controller, [](Study<double> &s) { s.controller.feedforward = true; });
+        } else if (flag == "--controller") {
+            Mode m;
+            if (!value(v) || !parse_mode(v, m))
+                return "--controller needs one of proposed, dob-hold, corrected, classic, none";
+            have_controller = true;
+            later(Group::Controller, [m](Study<double> &s) { s.controller.mode = m; });
+        } else if (flag == "--steps") {
+            if (!value(v) || !parse_long(v, 1, 1000000L, integer)) return "--steps needs an integer in 1..1000000";
+            later(Group::Controller, [integer](Study<double> &s) { s.steps = integer; });
+        } else if (flag == "--precision") {
+            if (!value(v) || (v != "float" && v != "double")) return "--precision needs float or double";
+            out.precision = v == "float" ? Precision::Float : Precision::Double;
+        } else if (flag == "--omega0") {
+            if (!value(v) || !parse_double(v, number) || !(number > 0))
+                return "--omega0 needs a positive number [rad/s]";
+            later(Group::Controller, [number](Study<double> &s) { s.controller.omega0_rad_s = number; });
+        } else if (flag == "--order") {
+            if (!value(v) || !parse_long(v, 0, 255, integer)) return "--order needs an integer in 0..255";
+            later(Group::Controller, [integer](Study<double> &s) { s.controller.predictor_order = static_cast<int>(integer); });
+        } else if (flag == "--delay") {
+            if (!value(v) || !parse_double(v, number) || !(number > 0)) return "--delay needs a positive number [s]";
+            later(Group::ModelAndPlant, [number](Study<double> &s) { s.delay_s = s.plant.delay_s = number; });
+        } else if (flag == "--mass") {
+            if (!value(v) || !parse_double(v, number) || !(number > 0)) return "--mass needs a positive number [kg]";
+            later(Group::ModelAndPlant, [number](Study<double> &s) { s.model.mass = s.plant.heli.mass = number; });
+        } else if (flag == "--counter-torque") {
+            if (!value(v) || !parse_double(v, number)) return "--counter-torque needs a finite number [N m]";
+            later(Group::ModelAndPlant, [number](Study<double> &s) { s.model.C_mr = s.plant.heli.C_mr = number; });
+        } else if (flag == "--discretization") {
+            if (!value(v) || (v != "euler" && v != "zoh")) return "--discretization needs euler or zoh";
+            const Discretization d = v == "euler" ? Discretization::Euler : Discretization::ZeroOrderHold;
+            later(Group::ModelAndPlant, [d](Study<double> &s) { s.discretization = s.plant.discretization = d; });
+        } else if (flag == "--plant") {
+            if (!value(v) || (v != "discrete" && v != "continuous")) return "--plant needs discrete or continuous";
+            const PlantKind k = v == "discrete" ? PlantKind::Discrete : PlantKind::Continuous;
+            later(Group::PlantOnly, [k](Study<double> &s) { s.plant.kind = k; });
+        } else if (flag == "--plant-mass") {
+            if (!value(v) || !parse_double(v, number) || !(number > 0))
+                return "--plant-mass needs a positive number [kg]";
+            later(Group::PlantOnly, [number](Study<double> &s) { s.plant.heli.mass = number; });
+        } else if (flag == "--plant-delay") {
+            if (!value(v) || !parse_double(v, number) || !(number >= 0))
+                return "--plant-delay needs a number >= 0 [s]";
+            later(Group::PlantOnly, [number](Study<double> &s) { s.plant.delay_s = number; });
+        } else if (flag == "--plant-input-gain") {
+            if (!value(v) || !parse_double(v, number) || !(number > 0))
+                return "--plant-input-gain needs a positive number";
+            later(Group::PlantOnly, [number](Study<double> &s) { s.plant.input_gain = number; });
+        } else if (flag == "--out") {
+            if (!value(v) || v.empty()) return "--out needs a directory";
+            out.out_dir = v;
+        } else {
+            return "unknown argument '" + flag + "' (see --help)";
+        }
+    }
+    if (out.help) return "";
+    if (out.compare && have_controller) return "--compare runs every controller; drop --controller";
+    if (out.out_dir.empty()) return "--out DIR is required (see --help)";
+    out.study = LoadedStudy{paper_study<double>(), {}, "", ""};
+    if (config) {
+        const std::string error = read_study_file(*config, out.study);
+        if (!error.empty()) return error;
+    }
+    for (Group g : {Group::ModelAndPlant, Group::PlantOnly, Group::Controller})
+        for (const Override &o : overrides)
+            if (o.group == g) o.apply(out.study.study);
+    return "";
+}
+
+}  // namespace dpc::sim

@@ -1,0 +1,45 @@
+// One closed-loop run of a study on the host: its plant, reference, disturbance and
+// controller (float through the C API, or double through the C++ core), recorded sample
+// by sample. Host-side tool code: it may allocate; the controller never does.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "dpc/status.hpp"
+#include "sim/study.hpp"
+
+namespace dpc::sim {
+
+enum class Precision { Float, Double };
+
+const char *precision_name(Precision p);
+const char *plant_name(PlantKind p);
+const char *discretization_name(Discretization d);
+
+/// Row k: x(k), x_d(k), u(k) (computed at k, trim included), d(k), dhat(k), Dhat(k),
+/// and the controller's chi(k) and xp(k) (both predictions of x(k+h)).
+struct Sample {
+    long k;
+    double t_s;
+    std::array<double, 6> x, x_d;
+    std::array<double, 3> u, d, dhat, dpred;
+    std::array<double, 6> chi, xp;
+};
+
+struct SimResult {
+    Study<double> study;
+    Precision precision = Precision::Float;
+    int delay_steps = 0;              ///< the controller's h
+    Status init_status = Status::Ok;  ///< controller (or plant) configuration result
+    Status stop_status = Status::Ok;  ///< first rejected step, if any
+    long stopped_at = -1;             ///< sample of the rejected step or non-finite state; -1 if none
+    const char *stop_reason = "";     ///< why the run ended early ("" if it did not)
+    std::vector<Sample> samples;
+};
+
+/// Runs the study. Never throws for a controller or model error: those are reported in
+/// init_status / stop_status and end the run.
+SimResult run_simulation(const Study<double> &study, Precision precision);
+
+}  // namespace dpc::sim

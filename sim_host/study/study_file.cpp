@@ -1,0 +1,537 @@
+#include "study_file.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "csv_table.hpp"
+#include "sim/paper_study.hpp"
+#include "sim/study_controller.hpp"
+#include "simulation.hpp"
+
+namespace dpc::sim {
+
+namespace {
+
+using json = nlohmann::json;
+namespace fs = std::filesystem;
+
+/// A reading error: the key path and what was expected there.
+struct FileError {
+    std::string where;
+    std::string what;
+};
+
+[[noreturn]] void fail(const std::string &where, const std::string &what) { throw FileError{where, what}; }
+
+std::string type_name(const json &j) {
+    if (j.is_null()) return "null";
+    if (j.is_boolean()) return "a boolean";
+    if (j.is_number()) return "a number";
+    if (j.is_string()) return "a string";
+    if (j.is_array()) return "an array";
+    return "an object";
+}
+
+std::string join(const std::vector<std::string> &names) {
+    std::string s;
+    for (const std::string &n : names) s += (s.empty() ? "" : ", ") + n;
+    return s;
+}
+
+/// An object being read: every key must be consumed, or it is unknown.
+class Object {
+public:
+    Object(const json &j, std::string path) : j_(j), path_(std::move(path)) {
+        if (!j.is_object()) fail(path_, "expected an object, got " + type_name(j));
+    }
+
+    std::string key_path(const std::string &key) const { return path_.empty() ? key : path_ + "." + key; }
+    bool has(const std::string &key) const { return j_.contains(key); }
+    const json *find(const std::string &key) {
+        known_.push_back(key);
+        const auto it = j_.find(key);
+        return it == j_.end() ? nullptr : &*it;
+    }
+    const json &require(const std::string &key, const std::string &why) {
+        const json *v = find(key);
+        if (v == nullptr) fail(path_.empty() ? "(top level)" : path_, "missing required key '" + key + "' (" + why + ")");
+        return *v;
+    }
+    /// Call after every find(): a key not asked for is a typo or a field of another version.
+    void finish() const {
+        for (auto it = j_.begin(); it != j_.end(); ++it) {
+            bool known = false;
+            for (const std::string &k : known_) known |= k == it.key();
+            if (!known) fail(key_path(it.key()), "unknown key (expected one of: " + join(known_) + ")");
+        }
+    }
+
+private:
+    const json &j_;
+    std::string path_;
+    std::vector<std::string> known_;
+};
+
+double number(const json &j, const std::string &where) {
+    if (!j.is_number()) fail(where, "expected a number, got " + type_name(j));
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) fail(where, "expected a finite number");
+    return v;
+}
+
+/// A number in [lo, hi] (open at an end when the flag says so).
+double number_in(const json &j, const std::string &where, double lo, double hi, bool lo_open, bool hi_open,
+                 const std::string &range_text) {
+    const double v = number(j, where);
+    const bool above = lo_open ? v > lo : v >= lo;
+    const bool below = hi_open ? v < hi : v <= hi;
+    if (!above || !below) fail(where, "expected " + range_text + ", got " + j.dump());
+    return v;
+}
+double positive(const json &j, const std::string &where) {
+    return number_in(j, where, 0, HUGE_VAL, true, true, "a number > 0");
+}
+
+long integer_in(const json &j, const std::string &where, long lo, long hi) {
+    const std::string range = "an integer in " + std::to_string(lo) + ".." + std::to_string(hi);
+    if (!j.is_number()) fail(where, "expected " + range + ", got " + type_name(j));
+    const double v = j.get<double>();
+    if (!(v == std::floor(v)) || v < static_cast<double>(lo) || v > static_cast<double>(hi))
+        fail(where, "expected " + range + ", got " + j.dump());
+    return static_cast<long>(v);
+}
+
+bool boolean(const json &j, const std::string &where) {
+    if (!j.is_boolean()) fail(where, "expected true or false, got " + type_name(j));
+    return j.get<bool>();
+}
+
+std::string one_of(const json &j, const std::string &where, const std::vector<std::string> &names) {
+    if (j.is_string())
+        for (const std::string &n : names)
+            if (j.get<std::string>() == n) return n;
+    fail(where, "expected one of " + join(names) + ", got " + j.dump());
+}
+
+// ----- the helicopter ------------------------------------------------------------------
+
+struct HeliKey {
+    const char *key;       ///< as the file spells it
+    const char *field;     ///< as HeliParams (and validate_heli_params) spell it
+    double HeliParams<double>::*member;
+};
+const HeliKey kHeliKeys[] = {
+    {"Ixx_kg_m2", "Ixx", &HeliParams<double>::Ixx},
+    {"Iyy_kg_m2", "Iyy", &HeliParams<double>::Iyy},
+    {"Izz_kg_m2", "Izz", &HeliParams<double>::Izz},
+    {"Ixz_kg_m2", "Ixz", &HeliParams<double>::Ixz},
+    {"K_beta_N_m_rad", "K_beta", &HeliParams<double>::K_beta},
+    {"I_beta_kg_m2", "I_beta", &HeliParams<double>::I_beta},
+    {"gamma_beta", "gamma_beta", &HeliParams<double>::gamma_beta},
+    {"S_beta", "S_beta", &HeliParams<double>::S_beta},
+    {"h_R_m", "h_R", &HeliParams<double>::h_R},
+    {"l_T_m", "l_T", &HeliParams<double>::l_T},
+    {"n_blades", "n_blades", &HeliParams<double>::n_blades},
+    {"mass_kg", "mass", &HeliParams<double>::mass},
+    {"gravity_m_s2", "gravity", &HeliParams<double>::gravity},
+    {"C_mr_N_m", "C_mr", &HeliParams<double>::C_mr},
+};
+
+const char *heli_expectation(const std::string &field) {
+    if (field == "Ixz") return "a product of inertia with Ixx Izz > Ixz^2 (a positive definite inertia tensor)";
+    if (field == "K_beta") return "a hub stiffness > 0 with a positive net flapping stiffness (N_b/2) K_beta + m g h_R";
+    if (field == "n_blades") return "a whole number >= 1";
+    if (field == "gravity") return "a number >= 0";
+    return "a number > 0";
+}
+
+/// Reads the keys present over `h` (the defaults), then validates the whole helicopter
+/// with the core's own rule, naming the key of the first field it rejects.
+void read_heli(const json &j, const std::string &path, HeliParams<double> &h) {
+    Object o(j, path);
+    for (const HeliKey &k : kHeliKeys)
+        if (const json *v = o.find(k.key)) h.*k.member = number(*v, o.key_path(k.key));
+    o.finish();
+    const char *culprit = nullptr;
+    if (!ok(validate_heli_params(h, &culprit)))
+        for (const HeliKey &k : kHeliKeys)
+            if (culprit != nullptr && std::strcmp(k.field, culprit) == 0)
+                fail(o.key_path(k.key), std::string("expected ") + heli_expectation(k.field) + ", got " +
+                                            json(h.*k.member).dump());
+}
+
+json heli_to_json(const HeliParams<double> &h) {
+    json j = json::object();
+    for (const HeliKey &k : kHeliKeys) j[k.key] = h.*k.member;
+    return j;
+}
+
+// ----- matrices and vectors ------------------------------------------------------------
+
+template <int R, int C>
+Eigen::Matrix<double, R, C> matrix(const json &j, const std::string &where) {
+    const std::string shape = "a " + std::to_string(R) + "x" + std::to_string(C) + " matrix (" + std::to_string(R) +
+                              " rows of " + std::to_string(C) + " numbers)";
+    if (!j.is_array() || j.size() != R)
+        fail(where, "expected " + shape + ", got " + (j.is_array() ? std::to_string(j.size()) + " rows" : type_name(j)));
+    Eigen::Matrix<double, R, C> m;
+    for (int r = 0; r < R; ++r) {
+        const json &row = j[static_cast<size_t>(r)];
+        const std::string row_where = where + "[" + std::to_string(r) + "]";
+        if (!row.is_array() || row.size() != C)
+            fail(row_where, "expected " + shape + ", got a row of " +
+                                (row.is_array() ? std::to_string(row.size()) + " entries" : type_name(row)));
+        for (int c = 0; c < C; ++c) m(r, c) = number(row[static_cast<size_t>(c)], row_where + "[" + std::to_string(c) + "]");
+    }
+    return m;
+}
+
+template <int R, int C>
+json matrix_to_json(const Eigen::Matrix<double, R, C> &m) {
+    json rows = json::array();
+    for (int r = 0; r < R; ++r) {
+        json row = json::array();
+        for (int c = 0; c < C; ++c) row.push_back(m(r, c));
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+/// Three input limits; null is "no limit" (the infinity of that side).
+Eigen::Vector3d limits(const json &j, const std::string &where, bool upper) {
+    if (!j.is_array() || j.size() != 3)
+        fail(where, "expected 3 limits (numbers, or null for none), got " +
+                        (j.is_array() ? std::to_string(j.size()) + " entries" : type_name(j)));
+    Eigen::Vector3d v;
+    for (int i = 0; i < 3; ++i) {
+        const json &e = j[static_cast<size_t>(i)];
+        v(i) = e.is_null() ? (upper ? HUGE_VAL : -HUGE_VAL) : number(e, where + "[" + std::to_string(i) + "]");
+    }
+    return v;
+}
+json limits_to_json(const Eigen::Vector3d &v) {
+    json a = json::array();
+    for (int i = 0; i < 3; ++i) a.push_back(std::isfinite(v(i)) ? json(v(i)) : json(nullptr));
+    return a;
+}
+
+// ----- signals -------------------------------------------------------------------------
+
+const std::vector<std::string> kTermKinds = {"constant", "step", "ramp", "sine"};
+
+SignalTerm<double> read_term(const json &j, const std::string &where) {
+    Object o(j, where);
+    const std::string kind = one_of(o.require("kind", "a term's kind"), o.key_path("kind"), kTermKinds);
+    SignalTerm<double> t;
+    if (kind == "constant") {
+        t.kind = TermKind::Constant;
+        t.value = number(o.require("value", "a constant needs value"), o.key_path("value"));
+    } else if (kind == "step") {
+        t.kind = TermKind::Step;
+        t.time_s = number(o.require("time_s", "a step needs time_s and value"), o.key_path("time_s"));
+        t.value = number(o.require("value", "a step needs time_s and value"), o.key_path("value"));
+    } else if (kind == "ramp") {
+        t.kind = TermKind::Ramp;
+        t.time_s = number(o.require("time_s", "a ramp needs time_s and slope_per_s"), o.key_path("time_s"));
+        t.value = number(o.require("slope_per_s", "a ramp needs time_s and slope_per_s"), o.key_path("slope_per_s"));
+    } else {
+        t.kind = TermKind::Sine;
+        t.value = number(o.require("amplitude", "a sine needs amplitude and frequency_Hz or cycles_per_sample"),
+                         o.key_path("amplitude"));
+        const json *hz = o.find("frequency_Hz");
+        const json *per_sample = o.find("cycles_per_sample");
+        if ((hz == nullptr) == (per_sample == nullptr))
+            fail(where, "a sine needs exactly one of frequency_Hz and cycles_per_sample");
+        t.per_sample = per_sample != nullptr;
+        t.frequency = t.per_sample ? number(*per_sample, o.key_path("cycles_per_sample"))
+                                   : number(*hz, o.key_path("frequency_Hz"));
+        if (const json *phase = o.find("phase_rad")) t.phase_rad = number(*phase, o.key_path("phase_rad"));
+    }
+    o.finish();
+    return t;
+}
+
+json term_to_json(const SignalTerm<double> &t) {
+    switch (t.kind) {
+        case TermKind::Constant: return {{"kind", "constant"}, {"value", t.value}};
+        case TermKind::Step: return {{"kind", "step"}, {"time_s", t.time_s}, {"value", t.value}};
+        case TermKind::Ramp: return {{"kind", "ramp"}, {"time_s", t.time_s}, {"slope_per_s", t.value}};
+        case TermKind::Sine: break;
+    }
+    json j = {{"kind", "sine"}, {"amplitude", t.value}, {"phase_rad", t.phase_rad}};
+    j[t.per_sample ? "cycles_per_sample" : "frequency_Hz"] = t.frequency;
+    return j;
+}
+
+Signal<double> read_terms(const json &j, const std::string &where) {
+    if (!j.is_array()) fail(where, "expected an array of terms, got " + type_name(j));
+    if (j.size() > static_cast<size_t>(Signal<double>::kMaxTerms))
+        fail(where, "expected at most " + std::to_string(Signal<double>::kMaxTerms) + " terms, got " +
+                        std::to_string(j.size()));
+    Signal<double> s;
+    for (size_t i = 0; i < j.size(); ++i) s.add(read_term(j[i], where + "[" + std::to_string(i) + "]"));
+    return s;
+}
+
+json terms_to_json(const Signal<double> &s) {
+    json a = json::array();
+    for (int i = 0; i < s.term_count(); ++i) a.push_back(term_to_json(s.term(i)));
+    return a;
+}
+
+const char *const kAngleKeys[3] = {"phi", "theta", "psi"};
+const char *const kRateKeys[3] = {"p", "q", "r"};
+const char *const kChannelKeys[3] = {"d1", "d2", "d3"};
+
+/// A CSV table into the study's storage; `where` is the key, for an unreadable file.
+std::shared_ptr<const std::vector<double>> load_table(const json &path_json, const std::string &where,
+                                                      const std::string &base_dir,
+                                                      const std::vector<std::vector<std::string>> &headers,
+                                                      std::string &path, size_t &columns, long &rows) {
+    if (!path_json.is_string() || path_json.get<std::string>().empty())
+        fail(where, "expected the path of a CSV file, got " + type_name(path_json));
+    const fs::path p = path_json.get<std::string>();
+    // absolute, so that a study file written elsewhere (dpc_sim's DIR/study.json) still finds it
+    path = fs::absolute(p.is_absolute() || base_dir.empty() ? p : fs::path(base_dir) / p).lexically_normal().string();
+    CsvTable table;
+    const std::string error = read_csv_table(path, headers, table);
+    if (!error.empty()) {
+        if (error.rfind(path, 0) == 0) throw FileError{"", error};  // names the CSV file and line itself
+        fail(where, error);
+    }
+    columns = table.columns;
+    rows = table.rows;
+    return std::make_shared<const std::vector<double>>(std::move(table.values));
+}
+
+void read_reference(const json &j, const std::string &base_dir, LoadedStudy &out) {
+    Object o(j, "reference");
+    ReferenceSignals<double> r;
+    if (const json *csv = o.find("csv")) {
+        for (const char *k : kAngleKeys)
+            if (o.has(k)) fail(o.key_path(k), "a reference is either a csv table or terms, not both");
+        for (const char *k : kRateKeys)
+            if (o.has(k)) fail(o.key_path(k), "a reference is either a csv table or terms, not both");
+        size_t columns = 0;
+        long rows = 0;
+        auto data = load_table(*csv, o.key_path("csv"), base_dir,
+                               {{"phi", "theta", "psi"}, {"phi", "theta", "psi", "p", "q", "r"}},
+                               out.reference_csv, columns, rows);
+        for (int a = 0; a < 3; ++a) {
+            r.angle[a].set_table({data->data() + a, rows, static_cast<int>(columns)});
+            r.rate_given[a] = columns == 6;
+            if (r.rate_given[a]) r.rate[a].set_table({data->data() + 3 + a, rows, 6});
+        }
+        out.tables.push_back(data);
+    } else {
+        out.reference_csv.clear();
+        for (int a = 0; a < 3; ++a)
+            if (const json *t = o.find(kAngleKeys[a])) r.angle[a] = read_terms(*t, o.key_path(kAngleKeys[a]));
+        for (int a = 0; a < 3; ++a) {
+            if (const json *t = o.find(kRateKeys[a])) {
+                r.rate[a] = read_terms(*t, o.key_path(kRateKeys[a]));
+                r.rate_given[a] = true;
+            }
+        }
+    }
+    o.finish();
+    out.study.reference = r;
+}
+
+void read_disturbance(const json &j, const std::string &base_dir, LoadedStudy &out) {
+    Object o(j, "disturbance");
+    DisturbanceSignals<double> d;
+    const bool any_channel = o.has("d1") || o.has("d2") || o.has("d3");
+    if (const json *csv = o.find("csv")) {
+        if (any_channel || o.has("all")) fail(o.key_path("csv"), "a disturbance is either a csv table or terms, not both");
+        size_t columns = 0;
+        long rows = 0;
+        auto data = load_table(*csv, o.key_path("csv"), base_dir, {{"d1", "d2", "d3"}}, out.disturbance_csv, columns, rows);
+        for (int c = 0; c < 3; ++c) d.channel[c].set_table({data->data() + c, rows, 3});
+        out.tables.push_back(data);
+    } else {
+        out.disturbance_csv.clear();
+        if (const json *all = o.find("all")) {
+            if (any_channel) fail(o.key_path("all"), "give the terms of every channel (all) or per channel (d1, d2, d3), not both");
+            const Signal<double> s = read_terms(*all, o.key_path("all"));
+            for (Signal<double> &c : d.channel) c = s;
+        }
+        for (int c = 0; c < 3; ++c)
+            if (const json *t = o.find(kChannelKeys[c])) d.channel[c] = read_terms(*t, o.key_path(kChannelKeys[c]));
+    }
+    o.finish();
+    out.study.disturbance = d;
+}
+
+// ----- the whole study -----------------------------------------------------------------
+
+const std::vector<std::string> kModes = {"proposed", "dob-hold", "corrected", "classic", "none"};
+const std::vector<std::string> kDiscretizations = {"euler", "zoh"};
+const std::vector<std::string> kPlantKinds = {"discrete", "continuous"};
+
+Discretization discretization_from(const std::string &name) {
+    return name == "euler" ? Discretization::Euler : Discretization::ZeroOrderHold;
+}
+
+void read_controller(const json &j, Study<double> &s) {
+    Object o(j, "controller");
+    ControllerSettings<double> &c = s.controller;
+    if (const json *v = o.find("mode")) {
+        const std::string name = one_of(*v, o.key_path("mode"), kModes);
+        for (int m = 0; m <= 4; ++m)
+            if (name == mode_name(static_cast<Mode>(m))) c.mode = static_cast<Mode>(m);
+    }
+    if (const json *v = o.find("K")) c.K = matrix<3, 6>(*v, o.key_path("K"));
+    if (const json *v = o.find("L")) c.L = matrix<3, 6>(*v, o.key_path("L"));
+    if (const json *v = o.find("predictor_order"))
+        c.predictor_order = static_cast<int>(integer_in(*v, o.key_path("predictor_order"), 0, 255));
+    if (const json *v = o.find("omega0_rad_s")) c.omega0_rad_s = positive(*v, o.key_path("omega0_rad_s"));
+    if (const json *v = o.find("u_min")) c.u_min = limits(*v, o.key_path("u_min"), false);
+    if (const json *v = o.find("u_max")) c.u_max = limits(*v, o.key_path("u_max"), true);
+    if (const json *v = o.find("feedforward")) c.feedforward = boolean(*v, o.key_path("feedforward"));
+    o.finish();
+    for (int i = 0; i < 3; ++i)
+        if (!(c.u_min(i) <= c.u_max(i)))
+            fail(o.key_path("u_min") + "[" + std::to_string(i) + "]", "expected u_min <= u_max");
+}
+
+void read_plant(const json &j, Study<double> &s) {
+    Object o(j, "plant");
+    PlantSettings<double> &p = s.plant;
+    if (const json *v = o.find("kind")) p.kind = one_of(*v, o.key_path("kind"), kPlantKinds) == "discrete"
+                                                     ? PlantKind::Discrete
+                                                     : PlantKind::Continuous;
+    if (const json *v = o.find("heli")) read_heli(*v, o.key_path("heli"), p.heli);
+    if (const json *v = o.find("delay_s"))
+        p.delay_s = number_in(*v, o.key_path("delay_s"), 0, HUGE_VAL, false, true, "a delay >= 0 [s]");
+    if (const json *v = o.find("discretization"))
+        p.discretization = discretization_from(one_of(*v, o.key_path("discretization"), kDiscretizations));
+    if (const json *v = o.find("input_gain")) p.input_gain = positive(*v, o.key_path("input_gain"));
+    o.finish();
+}
+
+/// The whole file over the paper defaults. The model's keys are read before the plant's,
+/// so that the plant's defaults are the model as the file gives it.
+void read_study(const json &root, const std::string &base_dir, LoadedStudy &out) {
+    Object o(root, "");
+    Study<double> &s = out.study;
+    if (const json *v = o.find("description"))
+        if (!v->is_string()) fail("description", "expected a string, got " + type_name(*v));
+    if (const json *v = o.find("sample_period_s")) s.sample_period_s = positive(*v, "sample_period_s");
+    if (const json *v = o.find("delay_s")) s.delay_s = positive(*v, "delay_s");
+    if (const json *v = o.find("steps")) s.steps = integer_in(*v, "steps", 1, 1000000);
+    const json *plant = o.find("plant");
+    const bool plant_delay_given = plant != nullptr && plant->is_object() && plant->contains("delay_s");
+    const bool plant_discretization_given = plant != nullptr && plant->is_object() && plant->contains("discretization");
+    if (const json *model = o.find("model")) {
+        Object m(*model, "model");
+        if (const json *v = m.find("heli")) read_heli(*v, "model.heli", s.model);
+        if (const json *v = m.find("discretization"))
+            s.discretization = discretization_from(one_of(*v, "model.discretization", kDiscretizations));
+        m.finish();
+    }
+    s.plant.heli = s.model;  // the plant's defaults: the model as given
+    if (!plant_delay_given) s.plant.delay_s = s.delay_s;
+    if (!plant_discretization_given) s.plant.discretization = s.discretization;
+    if (plant != nullptr) read_plant(*plant, s);
+    if (const json *v = o.find("controller")) read_controller(*v, s);
+    if (const json *v = o.find("reference")) read_reference(*v, base_dir, out);
+    if (const json *v = o.find("disturbance")) read_disturbance(*v, base_dir, out);
+    o.finish();
+    int h = 0;
+    const Status delay = study_delay_steps<double>(s, h);
+    if (!ok(delay)) fail("delay_s", "expected a whole number of samples of sample_period_s (" + std::string(status_string(delay)) + ")");
+}
+
+/// Duplicate keys are an error (nlohmann keeps the last one silently).
+json parse_strict(const std::string &text) {
+    std::vector<std::set<std::string>> open_objects;
+    std::string duplicate;
+    const json::parser_callback_t check = [&](int, json::parse_event_t event, json &parsed) {
+        if (event == json::parse_event_t::object_start) open_objects.emplace_back();
+        if (event == json::parse_event_t::object_end && !open_objects.empty()) open_objects.pop_back();
+        if (event == json::parse_event_t::key && !open_objects.empty() &&
+            !open_objects.back().insert(parsed.get<std::string>()).second && duplicate.empty())
+            duplicate = parsed.get<std::string>();
+        return true;
+    };
+    json j = json::parse(text, check, /*allow_exceptions=*/true, /*ignore_comments=*/true);
+    if (!duplicate.empty()) fail(duplicate, "duplicate key");
+    return j;
+}
+
+}  // namespace
+
+std::string read_study_json(const std::string &text, const std::string &source, const std::string &base_dir,
+                            LoadedStudy &out) {
+    LoadedStudy read{paper_study<double>(), {}, "", ""};
+    try {
+        read_study(parse_strict(text), base_dir, read);
+    } catch (const FileError &e) {
+        return e.where.empty() ? e.what : source + ": " + e.where + ": " + e.what;
+    } catch (const json::parse_error &e) {
+        std::string what = e.what();  // "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
+        const size_t at = what.find("parse error");
+        return source + ": not valid JSON: " + (at == std::string::npos ? what : what.substr(at));
+    }
+    out = std::move(read);
+    return "";
+}
+
+std::string read_study_file(const std::string &path, LoadedStudy &out) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return path + ": cannot read the study file (" + std::strerror(errno) + ")";
+    std::stringstream text;
+    text << in.rdbuf();
+    return read_study_json(text.str(), path, fs::path(path).parent_path().string(), out);
+}
+
+std::string study_to_json(const LoadedStudy &loaded) {
+    const Study<double> &s = loaded.study;
+    json j;
+    j["sample_period_s"] = s.sample_period_s;
+    j["delay_s"] = s.delay_s;
+    j["steps"] = s.steps;
+    j["model"] = {{"heli", heli_to_json(s.model)}, {"discretization", discretization_name(s.discretization)}};
+    const ControllerSettings<double> &c = s.controller;
+    j["controller"] = {{"mode", mode_name(c.mode)},
+                       {"K", matrix_to_json<3, 6>(c.K)},
+                       {"L", matrix_to_json<3, 6>(c.L)},
+                       {"predictor_order", c.predictor_order},
+                       {"omega0_rad_s", c.omega0_rad_s},
+                       {"u_min", limits_to_json(c.u_min)},
+                       {"u_max", limits_to_json(c.u_max)},
+                       {"feedforward", c.feedforward}};
+    const PlantSettings<double> &p = s.plant;
+    j["plant"] = {{"kind", plant_name(p.kind)},
+                  {"heli", heli_to_json(p.heli)},
+                  {"delay_s", p.delay_s},
+                  {"discretization", discretization_name(p.discretization)},
+                  {"input_gain", p.input_gain}};
+    json ref = json::object();
+    if (!loaded.reference_csv.empty()) {
+        ref["csv"] = loaded.reference_csv;
+    } else {
+        for (int a = 0; a < 3; ++a) ref[kAngleKeys[a]] = terms_to_json(s.reference.angle[a]);
+        for (int a = 0; a < 3; ++a)
+            if (s.reference.rate_given[a]) ref[kRateKeys[a]] = terms_to_json(s.reference.rate[a]);
+    }
+    j["reference"] = ref;
+    json dist = json::object();
+    if (!loaded.disturbance_csv.empty()) {
+        dist["csv"] = loaded.disturbance_csv;
+    } else {
+        for (int i = 0; i < 3; ++i) dist[kChannelKeys[i]] = terms_to_json(s.disturbance.channel[i]);
+    }
+    j["disturbance"] = dist;
+    return j.dump(2) + "\n";
+}
+
+}  // namespace dpc::sim

@@ -170,7 +170,8 @@ function(fc_add_bench_image name opt steps baseline_steps)
     SOURCES bench/bench_main.cpp bench/exact_count.c bench/copy_words.c
             ${PROJECT_SOURCE_DIR}/core/src/dpc.cpp ${PROJECT_SOURCE_DIR}/hal/sim/airframe.cpp
     LIBRARIES dpc::core dpc::sim hal::fmt)
-  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/bench" "${PROJECT_SOURCE_DIR}/sim_host/bench")
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/bench" "${PROJECT_SOURCE_DIR}/sim_host/bench"
+                                             "${PROJECT_SOURCE_DIR}/hal/sim/include")
   target_compile_options(${name} PRIVATE -${opt})
   target_compile_definitions(${name} PRIVATE BENCH_OPT="${opt}" BENCH_STEPS=${steps} BENCH_BASELINE_STEPS=${baseline_steps})
 endfunction()

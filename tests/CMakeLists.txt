@@ -13,8 +13,11 @@ add_executable(dpc_tests
   test_sim.cpp
   test_scenario.cpp
   test_reference_model.cpp
+  test_study.cpp
+  test_study_file.cpp
   c_api_from_c.c)
 target_include_directories(dpc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(dpc_tests PRIVATE DPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(dpc_tests PRIVATE dpc::dpc dpc::core dpc_sim_cli doctest::doctest)
 dpc_set_warnings(dpc_tests)
 add_test(NAME unit COMMAND dpc_tests)

@@ -95,7 +95,7 @@ void log_banner(const Scenario &s) {
 }
 
 dpc_t g_controller;  // static storage: the firmware owns it, the library never allocates
-dpc::sim::Study<float> g_study;  // static: a few KiB of signal terms, kept off the stack
+dpc::sim::Study<float> g_study = dpc::sim::paper_study<float>();  // static: a few KiB, off the stack
 
 void study_reference(void *study, uint32_t k, float x_d[6]) {
     const dpc::sim::Study<float> &s = *static_cast<const dpc::sim::Study<float> *>(study);
@@ -119,7 +119,6 @@ int main(int argc, char **argv) {
     (void)argv;
 #endif
     log_banner(s);
-    g_study = dpc::sim::paper_study<float>();
     g_study.controller.mode = static_cast<dpc::Mode>(s.mode);
     g_study.plant.kind = s.continuous_plant ? dpc::sim::PlantKind::Continuous : dpc::sim::PlantKind::Discrete;
     g_study.steps = static_cast<long>(s.steps);

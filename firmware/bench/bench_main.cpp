@@ -103,7 +103,8 @@ void nothing(void *) {}
 dpc_t g_live, g_saved;
 
 /// The paper study: the airframe's plant, the reference and (with its mode) the controller.
-dpc::sim::Study<float> g_study;
+/// Built before main, so that no frame of the benchmark holds it.
+const dpc::sim::Study<float> g_study = dpc::sim::paper_study<float>();
 
 void read_inputs(uint32_t k, uint16_t lead, float x[6], float x_ref[6]) {
     hal_read_state(x);
@@ -334,7 +335,6 @@ void log_sizeof() {
 }  // namespace
 
 int main() {
-    g_study = dpc::sim::paper_study<float>();
     Line().s("bench board ").s(DPC_BOARD_NAME).s(" opt ").s(BENCH_OPT).kv("sizeof_dpc_t", sizeof(dpc_t)).log();
     bench_exact_count_begin();
     if (!bench_exact_count_self_check()) {

@@ -25,8 +25,9 @@ namespace dpc::bench {
 /// (MODEL.md section 5: proposed, h = 30, r = 2, Euler). It cannot fail for the paper study.
 template <typename Scalar>
 ControllerParams<Scalar, 6, 3> paper_params() {
+    static const sim::Study<Scalar> study = sim::paper_study<Scalar>();  // once, not on the stack
     ControllerParams<Scalar, 6, 3> p;
-    sim::study_controller_params<Scalar>(sim::paper_study<Scalar>(), p);
+    sim::study_controller_params<Scalar>(study, p);
     return p;
 }
 

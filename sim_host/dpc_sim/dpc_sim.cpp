@@ -49,7 +49,8 @@ int run_one(const LoadedStudy &study, Precision precision, const fs::path &dir, 
     }
     const SimResult r = run_simulation(study.study, precision);
     if (!dpc::ok(r.init_status)) {
-        std::fprintf(stderr, "dpc_sim: error: configuration rejected: %s\n", dpc::status_string(r.init_status));
+        std::fprintf(stderr, "dpc_sim: error: the study's %s configuration is rejected: %s\n", r.init_stage,
+                     dpc::status_string(r.init_status));
         return kExitUsage;
     }
     metrics = compute_metrics(r);

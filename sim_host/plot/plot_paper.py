@@ -81,7 +81,9 @@ def fig_tracking(runs, out):
         ax.grid(alpha=0.3)
     axes[0].legend(loc="upper right", fontsize=8, ncol=3)
     axes[-1].set_xlabel("t [s]")
-    fig.suptitle("Tracking with a 0.3 s input delay and disturbance: all controllers")
+    summary = runs["proposed"][0]
+    delay = summary["delay_steps"] * summary["sample_period_s"]
+    fig.suptitle("Tracking with a %.3g s input delay and disturbance: all controllers" % delay)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "fig1_tracking.png"), dpi=120)
     plt.close(fig)

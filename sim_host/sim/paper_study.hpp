@@ -9,13 +9,13 @@
 
 namespace dpc::sim {
 
-/// x_d(k) = [p_d; dp_d/dt], p_d = [5 sin(pi f t), 10 sin(2 pi f t), 10] deg, f = 1/20 Hz.
+/// Into r: x_d(k) = [p_d; dp_d/dt], p_d = [5 sin(pi f t), 10 sin(2 pi f t), 10] deg, f = 1/20 Hz.
 template <typename Scalar>
-ReferenceSignals<Scalar> paper_reference() {
+void paper_reference(ReferenceSignals<Scalar> &r) {
     const Scalar pi = Scalar(3.14159265358979323846);
     const Scalar deg = pi / Scalar(180);
     const Scalar f_Hz = Scalar(1) / Scalar(20);
-    ReferenceSignals<Scalar> r;
+    r = ReferenceSignals<Scalar>{};
     SignalTerm<Scalar> roll, pitch, yaw;
     roll.kind = pitch.kind = TermKind::Sine;
     roll.value = Scalar(5) * deg;
@@ -27,20 +27,20 @@ ReferenceSignals<Scalar> paper_reference() {
     r.angle[0].add(roll);
     r.angle[1].add(pitch);
     r.angle[2].add(yaw);
-    return r;
 }
 
-/// d(k) = 0.01 sin(0.001 pi k) [1 1 1]^T in input units, a sinusoid defined per sample.
+/// Into d: d(k) = 0.01 sin(0.001 pi k) [1 1 1]^T in input units, a sinusoid defined per sample.
 template <typename Scalar>
-DisturbanceSignals<Scalar> paper_disturbance() {
+void paper_disturbance(DisturbanceSignals<Scalar> &d) {
     SignalTerm<Scalar> wave;
     wave.kind = TermKind::Sine;
     wave.value = Scalar(0.01);
     wave.frequency = Scalar(0.001) / Scalar(2);  // sin(0.001 pi k) = sin(2 pi (0.0005) k)
     wave.per_sample = true;
-    DisturbanceSignals<Scalar> d;
-    for (Signal<Scalar> &channel : d.channel) channel.add(wave);
-    return d;
+    for (Signal<Scalar> &channel : d.channel) {
+        channel = Signal<Scalar>{};
+        channel.add(wave);
+    }
 }
 
 template <typename Scalar>
@@ -64,8 +64,8 @@ Study<Scalar> paper_study() {
     s.plant.heli = s.model;
     s.plant.delay_s = s.delay_s;
     s.plant.discretization = s.discretization;
-    s.reference = paper_reference<Scalar>();
-    s.disturbance = paper_disturbance<Scalar>();
+    paper_reference(s.reference);  // in place: the signals are a few KiB, kept off the stack
+    paper_disturbance(s.disturbance);
     s.steps = 10000;
     return s;
 }

@@ -103,6 +103,11 @@ public:
     Disturbance() = default;
     Disturbance(const DisturbanceSignals<Scalar> &signals, Scalar sample_period_s)
         : signals_(signals), T_(sample_period_s) {}
+    /// The same as constructing, without a temporary (the signals are a few KiB).
+    void assign(const DisturbanceSignals<Scalar> &signals, Scalar sample_period_s) {
+        signals_ = signals;
+        T_ = sample_period_s;
+    }
 
     VecU at_sample(long k) const {
         return VecU(signals_.channel[0].at_sample(k, T_), signals_.channel[1].at_sample(k, T_),

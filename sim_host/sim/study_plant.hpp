@@ -38,7 +38,7 @@ public:
         if (!ok(model)) return model;
         if (p.input_gain != Scalar(1)) B_c *= p.input_gain;
         kind_ = p.kind;
-        disturbance_ = Disturbance<Scalar>(study.disturbance, T);
+        disturbance_.assign(study.disturbance, T);
         const VecU trim = trim_disturbance_input(p.heli);
         const VecX x0 = VecX::Zero();
         if (kind_ == PlantKind::Continuous)

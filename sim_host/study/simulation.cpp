@@ -112,6 +112,7 @@ SimResult run_simulation(const Study<double> &s, Precision precision) {
     SimResult r;
     r.study = s;
     r.precision = precision;
+    r.init_stage = "controller";
     r.init_status = study_delay_steps<double>(s, r.delay_steps);
     if (!ok(r.init_status)) return r;
 
@@ -119,10 +120,12 @@ SimResult run_simulation(const Study<double> &s, Precision precision) {
     r.init_status = ctl->init_status();
     if (!ok(r.init_status)) return r;
 
+    r.init_stage = "plant";
     auto plant = std::make_unique<StudyPlant<double, DPC_MAX_DELAY>>();
     r.init_status = plant->configure(s);
     if (!ok(r.init_status)) return r;
 
+    r.init_stage = "feedforward";
     ReferenceFeedforward<double, 6, 3> ff;
     if (s.controller.feedforward) {
         ParamsD model;
@@ -130,6 +133,7 @@ SimResult run_simulation(const Study<double> &s, Precision precision) {
         if (ok(r.init_status) && !ff.configure(model.A, model.B)) r.init_status = Status::NonFiniteConfig;
         if (!ok(r.init_status)) return r;
     }
+    r.init_stage = "";
     const Reference<double> ref(s.reference, s.sample_period_s);
     const long lead = reference_lead(s.controller.mode, r.delay_steps);
 

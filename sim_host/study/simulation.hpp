@@ -31,7 +31,8 @@ struct SimResult {
     Study<double> study;
     Precision precision = Precision::Float;
     int delay_steps = 0;              ///< the controller's h
-    Status init_status = Status::Ok;  ///< controller (or plant) configuration result
+    Status init_status = Status::Ok;  ///< the configuration's result, of what init_stage names
+    const char *init_stage = "";      ///< "controller", "plant" or "feedforward" when init_status is not Ok
     Status stop_status = Status::Ok;  ///< first rejected step, if any
     long stopped_at = -1;             ///< sample of the rejected step or non-finite state; -1 if none
     const char *stop_reason = "";     ///< why the run ended early ("" if it did not)

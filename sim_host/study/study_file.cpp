@@ -1,5 +1,6 @@
 #include "study_file.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -20,6 +21,7 @@ namespace dpc::sim {
 namespace {
 
 using json = nlohmann::json;
+using ordered = nlohmann::ordered_json;  // the writer keeps the schema's key order
 namespace fs = std::filesystem;
 
 /// A reading error: the key path and what was expected there.
@@ -167,8 +169,8 @@ void read_heli(const json &j, const std::string &path, HeliParams<double> &h) {
                                             json(h.*k.member).dump());
 }
 
-json heli_to_json(const HeliParams<double> &h) {
-    json j = json::object();
+ordered heli_to_json(const HeliParams<double> &h) {
+    ordered j = ordered::object();
     for (const HeliKey &k : kHeliKeys) j[k.key] = h.*k.member;
     return j;
 }
@@ -194,10 +196,10 @@ Eigen::Matrix<double, R, C> matrix(const json &j, const std::string &where) {
 }
 
 template <int R, int C>
-json matrix_to_json(const Eigen::Matrix<double, R, C> &m) {
-    json rows = json::array();
+ordered matrix_to_json(const Eigen::Matrix<double, R, C> &m) {
+    ordered rows = ordered::array();
     for (int r = 0; r < R; ++r) {
-        json row = json::array();
+        ordered row = ordered::array();
         for (int c = 0; c < C; ++c) row.push_back(m(r, c));
         rows.push_back(row);
     }
@@ -216,9 +218,9 @@ Eigen::Vector3d limits(const json &j, const std::string &where, bool upper) {
     }
     return v;
 }
-json limits_to_json(const Eigen::Vector3d &v) {
-    json a = json::array();
-    for (int i = 0; i < 3; ++i) a.push_back(std::isfinite(v(i)) ? json(v(i)) : json(nullptr));
+ordered limits_to_json(const Eigen::Vector3d &v) {
+    ordered a = ordered::array();
+    for (int i = 0; i < 3; ++i) a.push_back(std::isfinite(v(i)) ? ordered(v(i)) : ordered(nullptr));
     return a;
 }
 
@@ -258,15 +260,16 @@ SignalTerm<double> read_term(const json &j, const std::string &where) {
     return t;
 }
 
-json term_to_json(const SignalTerm<double> &t) {
+ordered term_to_json(const SignalTerm<double> &t) {
     switch (t.kind) {
         case TermKind::Constant: return {{"kind", "constant"}, {"value", t.value}};
         case TermKind::Step: return {{"kind", "step"}, {"time_s", t.time_s}, {"value", t.value}};
         case TermKind::Ramp: return {{"kind", "ramp"}, {"time_s", t.time_s}, {"slope_per_s", t.value}};
         case TermKind::Sine: break;
     }
-    json j = {{"kind", "sine"}, {"amplitude", t.value}, {"phase_rad", t.phase_rad}};
+    ordered j = {{"kind", "sine"}, {"amplitude", t.value}};
     j[t.per_sample ? "cycles_per_sample" : "frequency_Hz"] = t.frequency;
+    j["phase_rad"] = t.phase_rad;
     return j;
 }
 
@@ -280,8 +283,8 @@ Signal<double> read_terms(const json &j, const std::string &where) {
     return s;
 }
 
-json terms_to_json(const Signal<double> &s) {
-    json a = json::array();
+ordered terms_to_json(const Signal<double> &s) {
+    ordered a = ordered::array();
     for (int i = 0; i < s.term_count(); ++i) a.push_back(term_to_json(s.term(i)));
     return a;
 }
@@ -493,9 +496,48 @@ std::string read_study_file(const std::string &path, LoadedStudy &out) {
     return read_study_json(text.str(), path, fs::path(path).parent_path().string(), out);
 }
 
+namespace {
+
+/// One line: `[a, b, c]` or `{"k": v, ...}` for primitives.
+std::string one_line(const ordered &j) {
+    if (j.is_primitive() || j.empty()) return j.dump();
+    std::string out = j.is_array() ? "[" : "{";
+    size_t i = 0;
+    for (auto it = j.begin(); it != j.end(); ++it, ++i) {
+        if (i > 0) out += ", ";
+        if (j.is_object()) out += ordered(it.key()).dump() + ": ";
+        out += one_line(*it);
+    }
+    return out + (j.is_array() ? "]" : "}");
+}
+
+/// Indented JSON with arrays of numbers (a matrix row, the limits) and the terms of a
+/// signal on one line each, so that a study file reads like the schema table.
+void write_pretty(const ordered &j, int indent, bool in_array, std::string &out) {
+    const auto primitive = [](const ordered &e) { return e.is_primitive(); };
+    const bool flat = j.is_primitive() || j.empty() || (j.is_array() && std::all_of(j.begin(), j.end(), primitive)) ||
+                      (in_array && j.is_object() && std::all_of(j.begin(), j.end(), primitive));
+    if (flat) {
+        out += one_line(j);
+        return;
+    }
+    const std::string pad(static_cast<size_t>(indent), ' '), inner(static_cast<size_t>(indent + 2), ' ');
+    out += j.is_array() ? "[\n" : "{\n";
+    size_t i = 0;
+    for (auto it = j.begin(); it != j.end(); ++it, ++i) {
+        out += inner;
+        if (j.is_object()) out += ordered(it.key()).dump() + ": ";
+        write_pretty(*it, indent + 2, j.is_array(), out);
+        out += i + 1 < j.size() ? ",\n" : "\n";
+    }
+    out += pad + (j.is_array() ? "]" : "}");
+}
+
+}  // namespace
+
 std::string study_to_json(const LoadedStudy &loaded) {
     const Study<double> &s = loaded.study;
-    json j;
+    ordered j;
     j["sample_period_s"] = s.sample_period_s;
     j["delay_s"] = s.delay_s;
     j["steps"] = s.steps;
@@ -515,7 +557,7 @@ std::string study_to_json(const LoadedStudy &loaded) {
                   {"delay_s", p.delay_s},
                   {"discretization", discretization_name(p.discretization)},
                   {"input_gain", p.input_gain}};
-    json ref = json::object();
+    ordered ref = ordered::object();
     if (!loaded.reference_csv.empty()) {
         ref["csv"] = loaded.reference_csv;
     } else {
@@ -524,14 +566,16 @@ std::string study_to_json(const LoadedStudy &loaded) {
             if (s.reference.rate_given[a]) ref[kRateKeys[a]] = terms_to_json(s.reference.rate[a]);
     }
     j["reference"] = ref;
-    json dist = json::object();
+    ordered dist = ordered::object();
     if (!loaded.disturbance_csv.empty()) {
         dist["csv"] = loaded.disturbance_csv;
     } else {
         for (int i = 0; i < 3; ++i) dist[kChannelKeys[i]] = terms_to_json(s.disturbance.channel[i]);
     }
     j["disturbance"] = dist;
-    return j.dump(2) + "\n";
+    std::string out;
+    write_pretty(j, 0, false, out);
+    return out + "\n";
 }
 
 }  // namespace dpc::sim

@@ -21,3 +21,13 @@ dpc_cli_test(compare_without_plots 0 --compare --steps 300 --no-plots --out @OUT
 set_tests_properties(cli_single_run PROPERTIES ENVIRONMENT "EXPECT_FILES=trajectory.csv|summary.json|prediction.csv")
 set_tests_properties(cli_compare_without_plots PROPERTIES
   ENVIRONMENT "EXPECT_FILES=comparison.md|comparison.csv|proposed/trajectory.csv|none/summary.json|classic/prediction.csv")
+# Study files: a shipped scenario runs; a broken file is exit 2 with one line naming the key.
+set(DPC_SCENARIOS ${PROJECT_SOURCE_DIR}/sim_host/scenarios)
+dpc_cli_test(config_step_sequence 0 --config ${DPC_SCENARIOS}/step_sequence.json --steps 300 --out @OUT@)
+set_tests_properties(cli_config_step_sequence PROPERTIES ENVIRONMENT "EXPECT_FILES=trajectory.csv|study.json")
+dpc_cli_test(config_missing 2 --config ${CMAKE_CURRENT_LIST_DIR}/no_such_study.json --out @OUT@)
+set_tests_properties(cli_config_missing PROPERTIES ENVIRONMENT "EXPECT_STDERR=no_such_study.json: cannot read the study file")
+dpc_cli_test(config_given_twice 2 --config a.json --config b.json --out @OUT@)
+dpc_cli_test(delay_flag 0 --delay 0.2 --steps 100 --out @OUT@)
+dpc_cli_test(plant_delay_beyond_capacity 2 --plant-delay 5 --steps 100 --out @OUT@)
+set_tests_properties(cli_plant_delay_beyond_capacity PROPERTIES ENVIRONMENT "EXPECT_STDERR=plant configuration is rejected")

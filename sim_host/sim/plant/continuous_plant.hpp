@@ -6,6 +6,7 @@
 // model.
 #pragma once
 
+#include "dpc/compiler.hpp"
 #include "dpc/dims.hpp"
 #include "sim/plant/input_delay_line.hpp"
 
@@ -47,16 +48,12 @@ public:
         for (int s = 0; s < kSubsteps; ++s) {
             const Scalar t = t0 + dt * Scalar(s);
             const Scalar t_end = t0 + dt * Scalar(s + 1);
-            if (f > Scalar(0) && t_switch < t_end) {
-                if (t_switch <= t) {
-                    rk4(t, dt, held, disturbance);
-                } else {  // the command switches inside this substep
-                    rk4(t, t_switch - t, held_early, disturbance);
-                    rk4(t_switch, t_end - t_switch, held, disturbance);
-                }
-            } else {
-                rk4(t, dt, f > Scalar(0) ? held_early : held, disturbance);
+            if (f > Scalar(0) && t < t_switch && t_switch < t_end) {  // the command switches inside
+                rk4(t, t_switch - t, held_early, disturbance);
+                rk4(t_switch, t_end - t_switch, held, disturbance);
+                continue;
             }
+            rk4(t, dt, f > Scalar(0) && t < t_switch ? held_early : held, disturbance);
         }
         ++k_;
     }
@@ -64,8 +61,9 @@ public:
 private:
     VecX rate(const VecX &x, const VecU &input) const { return A_c_ * x + B_c_ * input; }
 
+    /// Inlined: the target's float build contracts a*b + c across it as it did in one body.
     template <typename Disturbance>
-    void rk4(Scalar t, Scalar dt, const VecU &held, const Disturbance &disturbance) {
+    DPC_ALWAYS_INLINE void rk4(Scalar t, Scalar dt, const VecU &held, const Disturbance &disturbance) {
         const VecU d0 = disturbance.at_time(t);
         const VecU dm = disturbance.at_time(t + dt / Scalar(2));
         const VecU d1 = disturbance.at_time(t + dt);

@@ -36,3 +36,19 @@ configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/dpcConfig.cmake.in"
 write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/dpcConfigVersion.cmake" COMPATIBILITY SameMinorVersion)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/dpcConfig.cmake" "${CMAKE_CURRENT_BINARY_DIR}/dpcConfigVersion.cmake"
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dpc)
+
+# The API reference of dpc.h (Doxygen): cmake --build build --target docs writes
+# build/docs/html/index.html. Undocumented public items fail the target.
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(DPC_DOCS_OUTPUT "${PROJECT_BINARY_DIR}/docs")
+  set(DPC_DOCS_GENERATED "${CMAKE_CURRENT_BINARY_DIR}/generated")
+  set(DPC_DOCS_BUILD_CONFIG "${DPC_DOCS_GENERATED}/dpc/dpc_build_config.h")
+  configure_file(docs/Doxyfile.in "${CMAKE_CURRENT_BINARY_DIR}/Doxyfile" @ONLY)
+  add_custom_target(docs
+    COMMAND "${DOXYGEN_EXECUTABLE}" "${CMAKE_CURRENT_BINARY_DIR}/Doxyfile"
+    COMMAND "${CMAKE_COMMAND}" -E echo "API reference: ${DPC_DOCS_OUTPUT}/html/index.html"
+    DEPENDS include/dpc/dpc.h docs/Doxyfile.in
+    COMMENT "Doxygen: the C API reference of dpc.h"
+    VERBATIM)
+endif()

@@ -15,6 +15,10 @@ for preset in "${presets[@]}"; do
   cmake --preset "${preset}" >/dev/null
   cmake --build --preset "${preset}" -j "${jobs}"
   ctest --preset "${preset}" -j "${jobs}"
+  if [ "${preset}" = host ]; then
+    echo "=== API reference (Doxygen; an undocumented public item fails) ==="
+    cmake --build --preset host --target docs
+  fi
 done
 if [ $# -eq 0 ]; then
   echo "=== benchmarks, short run (figures into out/bench/) ==="

@@ -9,6 +9,7 @@ packages=(
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib  # Cortex-M builds
   qemu-system-arm                                      # firmware-in-the-loop on emulated M7/M4
   valgrind                                             # host instruction counts (benchmarks)
+  doxygen                                              # the API reference (cmake --build build --target docs)
 )
 
 missing=()

@@ -1,4 +1,5 @@
-/*
+/**
+ * \file dpc.h
  * dpc: delay-compensating predictive attitude control for an unmanned helicopter.
  * C99 API over the single-precision core. The firmware contract.
  *
@@ -16,6 +17,7 @@
  *   dpc_status_str, dpc_mode_str, dpc_reference_lead: pure, callable any time.
  *
  * Typical loop (one period T):
+ * \code
  *     static dpc_t ctl;                       // static storage, no heap
  *     dpc_config_t cfg; dpc_config_paper(&cfg);
  *     if (dpc_init(&ctl, &cfg) != DPC_OK) { ... }
@@ -24,6 +26,7 @@
  *         dpc_status_t s = dpc_step(&ctl, x, x_ref, NULL, u);
  *         apply u (also when s != DPC_OK: u then holds the documented safe command);
  *     }
+ * \endcode
  */
 #ifndef DPC_DPC_H
 #define DPC_DPC_H
@@ -93,7 +96,7 @@ typedef struct {
     float Md[3];             /**< [input units] known constant disturbance (trim) M_d */
     uint8_t predictor_order; /**< r, 0 <= r <= DPC_MAX_ORDER; also r <= h - 2 in PROPOSED */
     float omega0;            /**< [rad/s] predictor pole, 0 < omega0 T < 2 */
-    dpc_mode_t mode;
+    dpc_mode_t mode;         /**< which controller runs (see dpc_mode_t) */
     float u_min[3]; /**< [input units] lower limits on u (trim included); -INFINITY for none */
     float u_max[3]; /**< [input units] upper limits on u; +INFINITY for none */
 } dpc_config_t;
@@ -105,7 +108,10 @@ void dpc_config_paper(dpc_config_t *cfg);
 
 /** Helicopter parameters (Table I of the paper plus mass and counter torque). */
 typedef struct {
-    float Ixx, Iyy, Izz, Ixz; /**< [kg m^2] fuselage inertia */
+    float Ixx;                /**< [kg m^2] fuselage roll inertia */
+    float Iyy;                /**< [kg m^2] fuselage pitch inertia */
+    float Izz;                /**< [kg m^2] fuselage yaw inertia */
+    float Ixz;                /**< [kg m^2] roll-yaw product of inertia */
     float K_beta;             /**< [N m/rad] hub stiffness */
     float I_beta;             /**< [kg m^2] blade flap inertia */
     float gamma_beta;         /**< [-] Lock number */
@@ -152,6 +158,8 @@ dpc_status_t dpc_reference_lead(dpc_mode_t mode, uint16_t delay_steps, uint16_t 
 /** Every function taking a dpc_t checks that it sits on this boundary (DPC_ERR_MISALIGNED
  *  otherwise). A dpc_t object has it; a dpc_t pointer cast from a byte buffer may not. */
 #define DPC_STORAGE_ALIGNMENT 16u
+/** \def DPC_STORAGE_ALIGN
+ *  The attribute that puts dpc_t on DPC_STORAGE_ALIGNMENT, for the compiler at hand. */
 #if defined(__GNUC__) || defined(__clang__)
 #define DPC_STORAGE_ALIGN __attribute__((aligned(16)))
 #elif defined(__cplusplus) && __cplusplus >= 201103L
@@ -167,7 +175,7 @@ dpc_status_t dpc_reference_lead(dpc_mode_t mode, uint16_t delay_steps, uint16_t 
 /** One controller: configuration-derived constants and state. A complete type of fixed
  *  size, meant for static storage; its contents are private. */
 typedef struct {
-    DPC_STORAGE_ALIGN unsigned char opaque[DPC_STORAGE_BYTES];
+    DPC_STORAGE_ALIGN unsigned char opaque[DPC_STORAGE_BYTES]; /**< private: the controller's constants and state */
 } dpc_t;
 
 /** sizeof the controller object inside dpc_t (<= DPC_STORAGE_BYTES). */

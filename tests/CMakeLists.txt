@@ -16,6 +16,7 @@ add_executable(dpc_tests
   test_nonlinear_plant.cpp
   test_rk4_plant.cpp
   test_servo_lag.cpp
+  test_measurement_noise.cpp
   c_api_from_c.c)
 target_include_directories(dpc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dpc_tests PRIVATE dpc::dpc dpc::core dpc_simlib doctest::doctest)

@@ -15,6 +15,10 @@ add_executable(dpc_tests
   test_reference_model.cpp
   test_study.cpp
   test_study_file.cpp
+  test_nonlinear_plant.cpp
+  test_rk4_plant.cpp
+  test_servo_lag.cpp
+  test_measurement_noise.cpp
   c_api_from_c.c)
 target_include_directories(dpc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(dpc_tests PRIVATE DPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -12,8 +12,8 @@
 #include "cli.hpp"
 #include "report.hpp"
 #include "sim/paper_study.hpp"
-#include "sim/plant/continuous_plant.hpp"
 #include "sim/plant/discrete_plant.hpp"
+#include "sim/plant/rk4_plant.hpp"
 #include "simulation.hpp"
 #include "support/paper_fixture.hpp"
 
@@ -118,7 +118,7 @@ TEST_CASE("the continuous plant agrees with the exact ZOH discretization under a
     DiscretePlant<double, 64> zoh;
     VecX x0;
     x0 << 0.1, -0.05, 0.2, 0.3, -0.1, 0.05;
-    REQUIRE(rk4.configure(A_c, B_c, trim, 0.01, 30, x0));
+    REQUIRE(rk4.configure({A_c, B_c}, trim, 0.01, PlantDelay<double>::whole(30), 0.0, x0));
     REQUIRE(zoh.configure(A, B, trim, 30, x0));
     const Disturbance<double> none;  // d = 0
     double worst = 0;
@@ -142,7 +142,7 @@ TEST_CASE("the continuous plant keeps the input for exactly h samples (0.3 s) be
     REQUIRE(continuous_heli_model(paper_heli_params<double>(), A_c, B_c) == Status::Ok);
     const VecU trim = trim_disturbance_input(paper_heli_params<double>());
     ContinuousPlant<double, 64> plant;
-    REQUIRE(plant.configure(A_c, B_c, trim, 0.01, 30, VecX::Zero()));
+    REQUIRE(plant.configure({A_c, B_c}, trim, 0.01, PlantDelay<double>::whole(30), 0.0, VecX::Zero()));
     const Disturbance<double> none;  // d = 0
     for (long k = 0; k < 31; ++k) {
         CHECK(plant.state().isZero(0));
@@ -200,7 +200,7 @@ TEST_CASE("the command line parser accepts the documented flags and rejects anyt
     CHECK(error({"--omega0", "nan", "--out", "x"}) != "");
     CHECK(error({"--mass", "0", "--out", "x"}) != "");
     CHECK(error({"--precision", "half", "--out", "x"}) != "");
-    CHECK(error({"--plant", "nonlinear", "--out", "x"}) != "");
+    CHECK(error({"--plant", "rigid", "--out", "x"}) != "");
     CHECK(error({"--compare", "--controller", "none", "--out", "x"}) != "");
     CHECK(error({"--help"}) == "");
 }

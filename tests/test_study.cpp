@@ -9,8 +9,8 @@
 
 #include "cli.hpp"
 #include "sim/paper_study.hpp"
-#include "sim/plant/continuous_plant.hpp"
-#include "sim/plant/input_delay_line.hpp"
+#include "sim/plant/discrete_plant.hpp"
+#include "sim/plant/rk4_plant.hpp"
 #include "sim/study_controller.hpp"
 #include "simulation.hpp"
 #include "support/paper_fixture.hpp"
@@ -144,40 +144,35 @@ TEST_CASE("the reference lead has one home: h in every predicting mode, 0 in non
     CHECK(study_reference_lead(s) == 0);
 }
 
-TEST_CASE("the plant's delay line delays by whole samples, and blends two commands for a fraction") {
+TEST_CASE("the discrete plant delays by whole samples, and blends the two commands of a fractional delay") {
     using VecU = HeliDims<double>::VecU;
+    using VecX = HeliDims<double>::VecX;
     const VecU trim(0, 0, 4.7);
+    // x(k+1) = [v(k) + M_d; 0]: the plant shows what reaches it
+    HeliDims<double>::MatXX A = HeliDims<double>::MatXX::Zero();
+    HeliDims<double>::MatXU B = HeliDims<double>::MatXU::Zero();
+    B.topRows<3>().setIdentity();
     auto command = [](long k) { return VecU(double(k), 2.0 * k, -1.0 * k); };
     for (int n : {0, 1, 3, 30}) {
         for (double f : {0.0, 0.25, 0.5}) {
             CAPTURE(n);
             CAPTURE(f);
-            InputDelayLine<double, 64> line;
-            REQUIRE(line.configure(trim, n, f));
+            DiscretePlant<double, 64> plant;
+            REQUIRE(plant.configure(A, B, trim, PlantDelay<double>{n, f}, VecX::Zero()));
+            const Disturbance<double> none;
+            auto issued = [&](long j) { return j < 0 ? VecU(-trim) : command(j); };
             for (long k = 0; k < 100; ++k) {
-                const VecU got = line.exchange(k, command(k));
-                auto issued = [&](long j) { return j < 0 ? VecU(-trim) : command(j); };
+                plant.advance(command(k), none);
+                const VecU got = plant.state().head<3>() - trim;
                 const VecU expected = f == 0 ? issued(k - n) : VecU((1 - f) * issued(k - n) + f * issued(k - n - 1));
-                CHECK(dpc::test::max_abs_diff(got, expected) == 0.0);
+                CHECK(dpc::test::max_abs_diff(got, expected) <= 1e-12 * (1.0 + expected.cwiseAbs().maxCoeff()));
             }
         }
     }
-    InputDelayLine<double, 4> small;
-    CHECK(small.configure(trim, 4, 0.0));
-    CHECK_FALSE(small.configure(trim, 4, 0.5));  // needs one more slot
-    CHECK_FALSE(small.configure(trim, 5, 0.0));
-    CHECK_FALSE(small.configure(trim, -1, 0.0));
-    CHECK_FALSE(small.configure(trim, 1, 1.0));
-    int whole = 0;
-    double fraction = 0;
-    REQUIRE(split_delay(0.3, 0.01, 64, whole, fraction));  // 29.999999999999996 is whole
-    CHECK(whole == 30);
-    CHECK(fraction == 0.0);
-    REQUIRE(split_delay(0.305, 0.01, 64, whole, fraction));
-    CHECK(whole == 30);
-    CHECK(fraction == doctest::Approx(0.5).epsilon(1e-12));
-    CHECK_FALSE(split_delay(0.65, 0.01, 64, whole, fraction));
-    CHECK_FALSE(split_delay(-0.01, 0.01, 64, whole, fraction));
+    DiscretePlant<double, 4> small;
+    CHECK(small.configure(A, B, trim, PlantDelay<double>{4, 0.0}, VecX::Zero()));
+    CHECK_FALSE(small.configure(A, B, trim, PlantDelay<double>{4, 0.5}, VecX::Zero()));  // needs one more slot
+    CHECK_FALSE(small.configure(A, B, trim, PlantDelay<double>{5, 0.0}, VecX::Zero()));
 }
 
 TEST_CASE("a fractional delay in the continuous plant is exact: 30.5 samples of T equal 61 samples of T/2") {
@@ -191,8 +186,8 @@ TEST_CASE("a fractional delay in the continuous plant is exact: 30.5 samples of 
     const VecU trim = trim_disturbance_input(paper_heli_params<double>());
     ContinuousPlant<double, 64> fractional;
     ContinuousPlant<double, 128> fine;
-    REQUIRE(fractional.configure(A_c, B_c, trim, 0.01, 30, VecX::Zero(), 0.5));
-    REQUIRE(fine.configure(A_c, B_c, trim, 0.005, 61, VecX::Zero()));
+    REQUIRE(fractional.configure({A_c, B_c}, trim, 0.01, PlantDelay<double>{30, 0.5}, 0.0, VecX::Zero()));
+    REQUIRE(fine.configure({A_c, B_c}, trim, 0.005, PlantDelay<double>::whole(61), 0.0, VecX::Zero()));
     const Disturbance<double> none;
     double worst = 0, largest = 0;
     for (long k = 0; k < 400; ++k) {

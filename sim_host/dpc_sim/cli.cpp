@@ -35,11 +35,13 @@ const char *const kUsage =
     "  --counter-torque N main-rotor counter torque C_mr, a known trim, in model and plant [N m]\n"
     "  --discretization D euler (the paper's) or zoh, for the model and the discrete plant\n"
     "  --plant K          discrete: the model of MODEL.md section 2;\n"
-    "                     continuous: eq. (1) by RK4 at T/10, ZOH inputs, exact delay\n"
+    "                     continuous: eq. (1) by RK4 at T/10, ZOH inputs, exact delay;\n"
+    "                     nonlinear: rigid body (gyroscopic coupling, ZYX Euler kinematics), RK4\n"
     "  --plant-mass KG    plant mass only, for a model-mismatch run [kg]\n"
     "  --plant-delay S    the plant's true input delay only [s]; a fraction of a sample is\n"
     "                     a blend of two inputs (discrete) or exact (continuous)\n"
     "  --plant-input-gain G  factor on the plant's input matrix only (actuator effectiveness)\n"
+    "  --servo-tau S      first-order actuator lag of the plant [s], unmodelled by the controller\n"
     "  --no-plots         --compare without the figures\n"
     "  --out DIR          output directory (created if missing)\n"
     "  --help             this text\n"
@@ -154,8 +156,12 @@ std::string parse_cli(const std::vector<std::string> &args, CliOptions &out) {
             const Discretization d = v == "euler" ? Discretization::Euler : Discretization::ZeroOrderHold;
             later(Group::ModelAndPlant, [d](Study<double> &s) { s.discretization = s.plant.discretization = d; });
         } else if (flag == "--plant") {
-            if (!value(v) || (v != "discrete" && v != "continuous")) return "--plant needs discrete or continuous";
-            const PlantKind k = v == "discrete" ? PlantKind::Discrete : PlantKind::Continuous;
+            const PlantKind *kind = nullptr;
+            if (value(v))
+                for (const PlantKind &k : kPlantKinds)
+                    if (v == plant_kind_name(k)) kind = &k;
+            if (kind == nullptr) return "--plant needs discrete, continuous or nonlinear";
+            const PlantKind k = *kind;
             later(Group::PlantOnly, [k](Study<double> &s) { s.plant.kind = k; });
         } else if (flag == "--plant-mass") {
             if (!value(v) || !parse_double(v, number) || !(number > 0))
@@ -169,6 +175,10 @@ std::string parse_cli(const std::vector<std::string> &args, CliOptions &out) {
             if (!value(v) || !parse_double(v, number) || !(number > 0))
                 return "--plant-input-gain needs a positive number";
             later(Group::PlantOnly, [number](Study<double> &s) { s.plant.input_gain = number; });
+        } else if (flag == "--servo-tau") {
+            if (!value(v) || !parse_double(v, number) || !(number >= 0))
+                return "--servo-tau needs a time constant >= 0 [s]";
+            later(Group::PlantOnly, [number](Study<double> &s) { s.plant.servo_tau_s = number; });
         } else if (flag == "--out") {
             if (!value(v) || v.empty()) return "--out needs a directory";
             out.out_dir = v;

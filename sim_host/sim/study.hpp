@@ -17,7 +17,16 @@ namespace dpc::sim {
 enum class PlantKind {
     Discrete,    ///< x(k+1) = A_p x(k) + B_p [u(k - h_p) + M_d + d(k)] (MODEL.md section 2)
     Continuous,  ///< eq. (1) by RK4 at T/10, commands held over each sample, exact delay
+    Nonlinear,   ///< rigid body with gyroscopic coupling and ZYX Euler kinematics, RK4 at T/10
 };
+
+constexpr PlantKind kPlantKinds[] = {PlantKind::Discrete, PlantKind::Continuous, PlantKind::Nonlinear};
+
+/// The names study files and the command line use.
+constexpr const char *plant_kind_name(PlantKind k) {
+    return k == PlantKind::Discrete ? "discrete" : k == PlantKind::Continuous ? "continuous" : "nonlinear";
+}
+constexpr const char *discretization_name(Discretization d) { return d == Discretization::Euler ? "euler" : "zoh"; }
 
 /// What the controller is configured with besides its model (MODEL.md sections 3 and 4).
 template <typename Scalar>
@@ -41,6 +50,7 @@ struct PlantSettings {
     Scalar delay_s = Scalar(0);  ///< [s] its true input delay; may be a fraction of a sample
     Discretization discretization = Discretization::Euler;  ///< of the discrete plant
     Scalar input_gain = Scalar(1);  ///< [-] factor on its input matrix (actuator effectiveness)
+    Scalar servo_tau_s = Scalar(0);  ///< [s] first-order actuator lag, unmodelled by the controller (0: none)
 };
 
 /// x_d(k) = [phi theta psi p q r]: three angle signals [rad]; each rate [rad/s] is either

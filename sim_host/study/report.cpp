@@ -155,7 +155,7 @@ bool write_summary_json(const SimResult &r, const RunMetrics &m, const std::stri
                  "  \"tracking_error_last_60_percent\": %s,\n"
                  "  \"final\": %s\n"
                  "}\n",
-                 mode_name(st.controller.mode), precision_name(r.precision), plant_name(st.plant.kind),
+                 mode_name(st.controller.mode), precision_name(r.precision), plant_kind_name(st.plant.kind),
                  discretization_name(st.discretization), st.steps, r.samples.size(),
                  json_number(st.sample_period_s).c_str(), r.delay_steps, st.controller.predictor_order,
                  json_number(st.controller.omega0_rad_s).c_str(), json_number(st.model.mass).c_str(),

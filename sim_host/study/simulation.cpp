@@ -11,8 +11,6 @@
 namespace dpc::sim {
 
 const char *precision_name(Precision p) { return p == Precision::Float ? "float" : "double"; }
-const char *plant_name(PlantKind p) { return p == PlantKind::Discrete ? "discrete" : "continuous"; }
-const char *discretization_name(Discretization d) { return d == Discretization::Euler ? "euler" : "zoh"; }
 
 namespace {
 

@@ -14,8 +14,6 @@ namespace dpc::sim {
 enum class Precision { Float, Double };
 
 const char *precision_name(Precision p);
-const char *plant_name(PlantKind p);
-const char *discretization_name(Discretization d);
 
 /// Row k: x(k), x_d(k), u(k) (computed at k, trim included), d(k), dhat(k), Dhat(k),
 /// and the controller's chi(k) and xp(k) (both predictions of x(k+h)).

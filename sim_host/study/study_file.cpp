@@ -377,7 +377,11 @@ void read_disturbance(const json &j, const std::string &base_dir, LoadedStudy &o
 
 const std::vector<std::string> kModes = {"proposed", "dob-hold", "corrected", "classic", "none"};
 const std::vector<std::string> kDiscretizations = {"euler", "zoh"};
-const std::vector<std::string> kPlantKinds = {"discrete", "continuous"};
+std::vector<std::string> plant_kind_names() {
+    std::vector<std::string> names;
+    for (PlantKind k : kPlantKinds) names.push_back(plant_kind_name(k));
+    return names;
+}
 
 Discretization discretization_from(const std::string &name) {
     return name == "euler" ? Discretization::Euler : Discretization::ZeroOrderHold;
@@ -408,15 +412,19 @@ void read_controller(const json &j, Study<double> &s) {
 void read_plant(const json &j, Study<double> &s) {
     Object o(j, "plant");
     PlantSettings<double> &p = s.plant;
-    if (const json *v = o.find("kind")) p.kind = one_of(*v, o.key_path("kind"), kPlantKinds) == "discrete"
-                                                     ? PlantKind::Discrete
-                                                     : PlantKind::Continuous;
+    if (const json *v = o.find("kind")) {
+        const std::string name = one_of(*v, o.key_path("kind"), plant_kind_names());
+        for (PlantKind k : kPlantKinds)
+            if (name == plant_kind_name(k)) p.kind = k;
+    }
     if (const json *v = o.find("heli")) read_heli(*v, o.key_path("heli"), p.heli);
     if (const json *v = o.find("delay_s"))
         p.delay_s = number_in(*v, o.key_path("delay_s"), 0, HUGE_VAL, false, true, "a delay >= 0 [s]");
     if (const json *v = o.find("discretization"))
         p.discretization = discretization_from(one_of(*v, o.key_path("discretization"), kDiscretizations));
     if (const json *v = o.find("input_gain")) p.input_gain = positive(*v, o.key_path("input_gain"));
+    if (const json *v = o.find("servo_tau_s"))
+        p.servo_tau_s = number_in(*v, o.key_path("servo_tau_s"), 0, HUGE_VAL, false, true, "a time constant >= 0 [s]");
     o.finish();
 }
 
@@ -552,11 +560,12 @@ std::string study_to_json(const LoadedStudy &loaded) {
                        {"u_max", limits_to_json(c.u_max)},
                        {"feedforward", c.feedforward}};
     const PlantSettings<double> &p = s.plant;
-    j["plant"] = {{"kind", plant_name(p.kind)},
+    j["plant"] = {{"kind", plant_kind_name(p.kind)},
                   {"heli", heli_to_json(p.heli)},
                   {"delay_s", p.delay_s},
                   {"discretization", discretization_name(p.discretization)},
-                  {"input_gain", p.input_gain}};
+                  {"input_gain", p.input_gain},
+                  {"servo_tau_s", p.servo_tau_s}};
     ordered ref = ordered::object();
     if (!loaded.reference_csv.empty()) {
         ref["csv"] = loaded.reference_csv;

@@ -19,6 +19,7 @@ add_executable(dpc_tests
   test_rk4_plant.cpp
   test_servo_lag.cpp
   test_measurement_noise.cpp
+  test_dropout.cpp
   c_api_from_c.c)
 target_include_directories(dpc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(dpc_tests PRIVATE DPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

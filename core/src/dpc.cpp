@@ -38,6 +38,7 @@ static_assert(static_cast<int>(dpc::Status::StepOverflow) == DPC_ERR_STEP_OVERFL
 static_assert(static_cast<int>(dpc::Status::NullPointer) == DPC_ERR_NULL_POINTER, "status tables disagree");
 static_assert(static_cast<int>(dpc::Status::PrecomputeOverflow) == DPC_ERR_PRECOMPUTE_OVERFLOW, "status tables disagree");
 static_assert(static_cast<int>(dpc::Status::MisalignedStorage) == DPC_ERR_MISALIGNED, "status tables disagree");
+static_assert(static_cast<int>(dpc::Status::DropoutLimit) == DPC_ERR_DROPOUT_LIMIT, "status tables disagree");
 static_assert(static_cast<int>(dpc::Mode::None) == DPC_MODE_NONE, "mode tables disagree");
 
 static_assert(alignof(Storage) <= DPC_STORAGE_ALIGNMENT, "the alignment check is weaker than the controller needs");
@@ -175,6 +176,25 @@ dpc_status_t dpc_step(dpc_t *self, const float x[6], const float x_ref[6], const
     return to_c(s);
 }
 
+dpc_status_t dpc_step_dropout(dpc_t *self, const float x_ref[6], const float u_ff[3], float u_out[3]) {
+    const Lookup found = look_up(self);
+    Ctl *ctl = mutable_controller(self, found);
+    if (ctl == nullptr) {
+        if (u_out != nullptr) u_out[0] = u_out[1] = u_out[2] = 0.0f;
+        return found.why;
+    }
+    if (u_out == nullptr) return DPC_ERR_NULL_POINTER;
+    if (x_ref == nullptr) {
+        store_row_major(ctl->safe_command(), u_out);
+        return DPC_ERR_NULL_POINTER;
+    }
+    D::VecU ff, u;
+    if (u_ff != nullptr) ff = Eigen::Map<const D::VecU>(u_ff);
+    const dpc::Status s = ctl->step_dropout(Eigen::Map<const D::VecX>(x_ref), u_ff != nullptr ? &ff : nullptr, u);
+    store_row_major(u, u_out);
+    return to_c(s);
+}
+
 dpc_status_t dpc_telemetry(const dpc_t *self, dpc_telemetry_t *out) {
     if (out == nullptr) return DPC_ERR_NULL_POINTER;
     const Lookup found = look_up(self);
@@ -189,6 +209,7 @@ dpc_status_t dpc_telemetry(const dpc_t *self, dpc_telemetry_t *out) {
     store_row_major(t.xp, out->xp);
     store_row_major(t.u, out->u);
     out->steps = t.steps;
+    out->dropouts = t.dropouts;
     return DPC_OK;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cerrno>
+#include <climits>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
@@ -42,6 +43,13 @@ const char *const kUsage =
     "                     a blend of two inputs (discrete) or exact (continuous)\n"
     "  --plant-input-gain G  factor on the plant's input matrix only (actuator effectiveness)\n"
     "  --servo-tau S      first-order actuator lag of the plant [s], unmodelled by the controller\n"
+    "  --noise-angle DEG  white Gaussian noise on the measured angles (std, deg); the figures\n"
+    "                     are computed on the true state\n"
+    "  --noise-rate DEG_S white Gaussian noise on the measured rates (std, deg/s)\n"
+    "  --seed N           the noise's seed (default 1)\n"
+    "  --dropout K:G[,K:G...]  no measurement for G samples from sample K (up to 16 gaps)\n"
+    "  --dropout-handling H    bridge: dpc_step_dropout, the controller's model (default);\n"
+    "                     hold: the last measurement repeated to dpc_step (the naive way)\n"
     "  --no-plots         --compare without the figures\n"
     "  --out DIR          output directory (created if missing)\n"
     "  --help             this text\n"
@@ -87,8 +95,31 @@ bool parse_mode(const std::string &s, Mode &m) {
     return false;
 }
 
+constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
+
+/// "K:G[,K:G...]" into gaps.
+bool parse_gaps(const std::string &text, MeasurementSettings<double> &gaps) {
+    gaps.gap_count = 0;
+    size_t start = 0;
+    while (start <= text.size()) {
+        const size_t comma = text.find(',', start);
+        const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        const size_t colon = item.find(':');
+        long k = 0, g = 0;
+        if (colon == std::string::npos || gaps.gap_count >= MeasurementSettings<double>::kMaxGaps ||
+            !parse_long(item.substr(0, colon), 0, 1000000L, k) || !parse_long(item.substr(colon + 1), 1, 1000000L, g))
+            return false;
+        gaps.gap_start[gaps.gap_count] = k;
+        gaps.gap_length[gaps.gap_count] = g;
+        ++gaps.gap_count;
+        if (comma == std::string::npos) return true;
+        start = comma + 1;
+    }
+    return false;
+}
+
 /// The study flags, applied in their groups' order (see kUsage).
-enum class Group { ModelAndPlant, PlantOnly, Controller };
+enum class Group { ModelAndPlant, PlantOnly, Controller, Measurement };
 struct Override {
     Group group;
     std::function<void(Study<double> &)> apply;
@@ -179,6 +210,32 @@ std::string parse_cli(const std::vector<std::string> &args, CliOptions &out) {
             if (!value(v) || !parse_double(v, number) || !(number >= 0))
                 return "--servo-tau needs a time constant >= 0 [s]";
             later(Group::PlantOnly, [number](Study<double> &s) { s.plant.servo_tau_s = number; });
+        } else if (flag == "--noise-angle") {
+            if (!value(v) || !parse_double(v, number) || !(number >= 0))
+                return "--noise-angle needs a standard deviation >= 0 [deg]";
+            later(Group::Measurement, [number](Study<double> &s) { s.measurement.noise_angle_rad = number * kRadPerDeg; });
+        } else if (flag == "--noise-rate") {
+            if (!value(v) || !parse_double(v, number) || !(number >= 0))
+                return "--noise-rate needs a standard deviation >= 0 [deg/s]";
+            later(Group::Measurement, [number](Study<double> &s) { s.measurement.noise_rate_rad_s = number * kRadPerDeg; });
+        } else if (flag == "--seed") {
+            if (!value(v) || !parse_long(v, 0, LONG_MAX, integer)) return "--seed needs an integer >= 0";
+            later(Group::Measurement, [integer](Study<double> &s) { s.measurement.noise_seed = static_cast<std::uint64_t>(integer); });
+        } else if (flag == "--dropout") {
+            MeasurementSettings<double> gaps;
+            if (!value(v) || !parse_gaps(v, gaps))
+                return "--dropout needs K:G[,K:G...]: gaps of G >= 1 samples from sample K, at most 16";
+            later(Group::Measurement, [gaps](Study<double> &s) {
+                s.measurement.gap_count = gaps.gap_count;
+                for (int g = 0; g < gaps.gap_count; ++g) {
+                    s.measurement.gap_start[g] = gaps.gap_start[g];
+                    s.measurement.gap_length[g] = gaps.gap_length[g];
+                }
+            });
+        } else if (flag == "--dropout-handling") {
+            if (!value(v) || (v != "bridge" && v != "hold")) return "--dropout-handling needs bridge or hold";
+            const DropoutHandling d = v == "bridge" ? DropoutHandling::Bridge : DropoutHandling::HoldLast;
+            later(Group::Measurement, [d](Study<double> &s) { s.measurement.dropout_handling = d; });
         } else if (flag == "--out") {
             if (!value(v) || v.empty()) return "--out needs a directory";
             out.out_dir = v;
@@ -194,7 +251,7 @@ std::string parse_cli(const std::vector<std::string> &args, CliOptions &out) {
         const std::string error = read_study_file(*config, out.study);
         if (!error.empty()) return error;
     }
-    for (Group g : {Group::ModelAndPlant, Group::PlantOnly, Group::Controller})
+    for (Group g : {Group::ModelAndPlant, Group::PlantOnly, Group::Controller, Group::Measurement})
         for (const Override &o : overrides)
             if (o.group == g) o.apply(out.study.study);
     return "";

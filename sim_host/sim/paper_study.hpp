@@ -60,6 +60,7 @@ Study<Scalar> paper_study() {
     s.controller.omega0_rad_s = paper.omega0_rad_s;
     s.controller.u_min = paper.u_min;
     s.controller.u_max = paper.u_max;
+    s.controller.max_dropouts = paper.max_dropouts;
     s.plant.kind = PlantKind::Discrete;
     s.plant.heli = s.model;
     s.plant.delay_s = s.delay_s;

@@ -6,6 +6,8 @@
 // its own overrides to it. Plain data, no heap: the target images build one too.
 #pragma once
 
+#include <cstdint>
+
 #include "dpc/controller_params.hpp"
 #include "dpc/discretize.hpp"
 #include "dpc/heli_model.hpp"
@@ -40,6 +42,7 @@ struct ControllerSettings {
     typename D::VecU u_min = no_input_limit<Scalar, 3>(false);  ///< [input units] trim included
     typename D::VecU u_max = no_input_limit<Scalar, 3>(true);   ///< [input units]
     bool feedforward = false;  ///< add u_ff(k+h) = B^+ (x_d(k+h+1) - A x_d(k+h)) (MODEL.md 3e)
+    std::uint32_t max_dropouts = 0;  ///< [samples] consecutive dropouts the controller may bridge
 };
 
 /// The simulated aircraft. It may differ from the controller's model in every field.
@@ -51,6 +54,34 @@ struct PlantSettings {
     Discretization discretization = Discretization::Euler;  ///< of the discrete plant
     Scalar input_gain = Scalar(1);  ///< [-] factor on its input matrix (actuator effectiveness)
     Scalar servo_tau_s = Scalar(0);  ///< [s] first-order actuator lag, unmodelled by the controller (0: none)
+};
+
+/// How the loop bridges a sample without measurement: the controller's own model
+/// (dpc_step_dropout), or the naive way, the last measurement repeated to dpc_step.
+enum class DropoutHandling { Bridge, HoldLast };
+
+constexpr const char *dropout_handling_name(DropoutHandling d) { return d == DropoutHandling::Bridge ? "bridge" : "hold"; }
+
+/// What the controller measures: the true state plus white Gaussian noise, and the samples
+/// at which no measurement arrives (dropouts). The figures of a run are computed on the true
+/// state.
+template <typename Scalar>
+struct MeasurementSettings {
+    static constexpr int kMaxGaps = 16;
+    Scalar noise_angle_rad = Scalar(0);   ///< [rad] standard deviation on phi, theta, psi
+    Scalar noise_rate_rad_s = Scalar(0);  ///< [rad/s] standard deviation on p, q, r
+    std::uint64_t noise_seed = 1;         ///< the noise stream's seed (measurement_noise.hpp)
+    int gap_count = 0;                    ///< dropout gaps in gap_start / gap_length
+    long gap_start[kMaxGaps] = {};        ///< [samples] first sample of each gap
+    long gap_length[kMaxGaps] = {};       ///< [samples] length of each gap
+    DropoutHandling dropout_handling = DropoutHandling::Bridge;
+
+    /// Does sample k fall in a gap?
+    bool dropped(long k) const {
+        for (int i = 0; i < gap_count; ++i)
+            if (k >= gap_start[i] && k < gap_start[i] + gap_length[i]) return true;
+        return false;
+    }
 };
 
 /// x_d(k) = [phi theta psi p q r]: three angle signals [rad]; each rate [rad/s] is either
@@ -78,6 +109,7 @@ struct Study {
     PlantSettings<Scalar> plant;
     ReferenceSignals<Scalar> reference;
     DisturbanceSignals<Scalar> disturbance;
+    MeasurementSettings<Scalar> measurement;
     long steps = 0;  ///< samples simulated, k = 0 .. steps - 1
 };
 

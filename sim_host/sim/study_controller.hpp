@@ -56,6 +56,7 @@ Status study_controller_params(const Study<In> &s, ControllerParams<Out, 6, 3> &
     p.mode = s.controller.mode;
     p.u_min = s.controller.u_min.template cast<Out>();
     p.u_max = s.controller.u_max.template cast<Out>();
+    p.max_dropouts = s.controller.max_dropouts;
     return Status::Ok;
 }
 
@@ -68,6 +69,7 @@ Status study_controller_config(const Study<In> &s, dpc_config_t &cfg) {
     if (!ok(st)) return st;
     if (p.delay_steps > 65535) return Status::DelayOutOfRange;
     if (p.predictor_order < 0 || p.predictor_order > 255) return Status::OrderOutOfRange;
+    if (p.max_dropouts > 65535u) return Status::DropoutLimit;
     cfg = config_from_params(p);
     return Status::Ok;
 }

@@ -5,6 +5,7 @@
 
 #include "dpc/controller.hpp"
 #include "dpc/dpc.h"
+#include "sim/plant/measurement_noise.hpp"
 #include "sim/study_controller.hpp"
 #include "sim/study_plant.hpp"
 
@@ -28,6 +29,8 @@ public:
     virtual ~ControllerUnderTest() = default;
     virtual Status init_status() const = 0;
     virtual Status step(const D::VecX &x, const D::VecX &x_ref, const D::VecU *u_ff, D::VecU &u) = 0;
+    /// A sample without measurement, bridged by the controller's model.
+    virtual Status step_dropout(const D::VecX &x_ref, const D::VecU *u_ff, D::VecU &u) = 0;
     virtual Telemetry telemetry() const = 0;
 };
 
@@ -42,6 +45,9 @@ public:
     Status init_status() const override { return status_; }
     Status step(const D::VecX &x, const D::VecX &x_ref, const D::VecU *u_ff, D::VecU &u) override {
         return ctl_.step(x, x_ref, u_ff, u);
+    }
+    Status step_dropout(const D::VecX &x_ref, const D::VecU *u_ff, D::VecU &u) override {
+        return ctl_.step_dropout(x_ref, u_ff, u);
     }
     Telemetry telemetry() const override {
         const auto &t = ctl_.telemetry();
@@ -71,6 +77,15 @@ public:
         if (u_ff != nullptr)
             for (int i = 0; i < 3; ++i) ff[i] = static_cast<float>((*u_ff)(i));
         const Status s = static_cast<Status>(dpc_step(&ctl_, xf, rf, u_ff != nullptr ? ff : nullptr, uf));
+        for (int i = 0; i < 3; ++i) u(i) = static_cast<double>(uf[i]);
+        return s;
+    }
+    Status step_dropout(const D::VecX &x_ref, const D::VecU *u_ff, D::VecU &u) override {
+        float rf[6], ff[3], uf[3];
+        for (int i = 0; i < 6; ++i) rf[i] = static_cast<float>(x_ref(i));
+        if (u_ff != nullptr)
+            for (int i = 0; i < 3; ++i) ff[i] = static_cast<float>((*u_ff)(i));
+        const Status s = static_cast<Status>(dpc_step_dropout(&ctl_, rf, u_ff != nullptr ? ff : nullptr, uf));
         for (int i = 0; i < 3; ++i) u(i) = static_cast<double>(uf[i]);
         return s;
     }
@@ -131,18 +146,37 @@ SimResult run_simulation(const Study<double> &s, Precision precision) {
         if (ok(r.init_status) && !ff.configure(model.A, model.B)) r.init_status = Status::NonFiniteConfig;
         if (!ok(r.init_status)) return r;
     }
+    r.init_stage = "measurement";
+    MeasurementNoise<double> noise;
+    if (!noise.configure(s.measurement.noise_angle_rad, s.measurement.noise_rate_rad_s, s.measurement.noise_seed)) {
+        r.init_status = Status::NonFiniteConfig;
+        return r;
+    }
+    const bool noisy = s.measurement.noise_angle_rad > 0 || s.measurement.noise_rate_rad_s > 0;
     r.init_stage = "";
     const Reference<double> ref(s.reference, s.sample_period_s);
     const long lead = reference_lead(s.controller.mode, r.delay_steps);
 
     r.samples.reserve(static_cast<size_t>(s.steps > 0 ? s.steps : 0));
+    D::VecX last_measured = D::VecX::Zero();
     for (long k = 0; k < s.steps; ++k) {
         const D::VecX x = plant->state();
+        const bool dropped = s.measurement.dropped(k);
+        // the noise stream advances at every sample, measured or not, so that a gap does
+        // not shift the numbers of the samples after it
+        const D::VecX measured = noisy ? noise.measure(x) : x;
+        if (!dropped) last_measured = measured;
         const D::VecX x_ref = ref.at_sample(k + lead);
         D::VecU u_ff, u;
         if (s.controller.feedforward) u_ff = ff.input(ref.at_sample(k + lead + 1), x_ref);
-        const Status st = ctl->step(x, x_ref, s.controller.feedforward ? &u_ff : nullptr, u);
-        if (!ok(st)) {
+        const D::VecU *ff_used = s.controller.feedforward ? &u_ff : nullptr;
+        const Status st = !dropped ? ctl->step(measured, x_ref, ff_used, u)
+                          : s.measurement.dropout_handling == DropoutHandling::HoldLast
+                              ? ctl->step(last_measured, x_ref, ff_used, u)
+                              : ctl->step_dropout(x_ref, ff_used, u);
+        if (st == Status::DropoutLimit) {
+            ++r.dropout_rejections;  // the loop applies the safe command and carries on
+        } else if (!ok(st)) {
             r.stop_status = st;
             r.stopped_at = k;
             r.stop_reason = "the controller rejected the step";

@@ -34,6 +34,7 @@ struct SimResult {
     Status stop_status = Status::Ok;  ///< first rejected step, if any
     long stopped_at = -1;             ///< sample of the rejected step or non-finite state; -1 if none
     const char *stop_reason = "";     ///< why the run ended early ("" if it did not)
+    long dropout_rejections = 0;      ///< dropouts beyond the controller's limit (safe command applied)
     std::vector<Sample> samples;
 };
 

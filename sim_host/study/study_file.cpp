@@ -403,6 +403,8 @@ void read_controller(const json &j, Study<double> &s) {
     if (const json *v = o.find("u_min")) c.u_min = limits(*v, o.key_path("u_min"), false);
     if (const json *v = o.find("u_max")) c.u_max = limits(*v, o.key_path("u_max"), true);
     if (const json *v = o.find("feedforward")) c.feedforward = boolean(*v, o.key_path("feedforward"));
+    if (const json *v = o.find("max_dropouts"))
+        c.max_dropouts = static_cast<std::uint32_t>(integer_in(*v, o.key_path("max_dropouts"), 0, 65535));
     o.finish();
     for (int i = 0; i < 3; ++i)
         if (!(c.u_min(i) <= c.u_max(i)))
@@ -425,6 +427,41 @@ void read_plant(const json &j, Study<double> &s) {
     if (const json *v = o.find("input_gain")) p.input_gain = positive(*v, o.key_path("input_gain"));
     if (const json *v = o.find("servo_tau_s"))
         p.servo_tau_s = number_in(*v, o.key_path("servo_tau_s"), 0, HUGE_VAL, false, true, "a time constant >= 0 [s]");
+    o.finish();
+}
+
+void read_measurement(const json &j, Study<double> &s) {
+    Object o(j, "measurement");
+    MeasurementSettings<double> &m = s.measurement;
+    if (const json *v = o.find("noise_angle_rad"))
+        m.noise_angle_rad = number_in(*v, o.key_path("noise_angle_rad"), 0, HUGE_VAL, false, true, "a standard deviation >= 0 [rad]");
+    if (const json *v = o.find("noise_rate_rad_s"))
+        m.noise_rate_rad_s = number_in(*v, o.key_path("noise_rate_rad_s"), 0, HUGE_VAL, false, true, "a standard deviation >= 0 [rad/s]");
+    if (const json *v = o.find("noise_seed")) {
+        if (!v->is_number_unsigned()) fail(o.key_path("noise_seed"), "expected an integer in 0..2^64-1, got " + v->dump());
+        m.noise_seed = v->get<std::uint64_t>();
+    }
+    if (const json *v = o.find("dropouts")) {
+        const std::string where = o.key_path("dropouts");
+        if (!v->is_array()) fail(where, "expected an array of gaps {\"first_sample\": K, \"samples\": G}, got " + type_name(*v));
+        if (v->size() > static_cast<size_t>(MeasurementSettings<double>::kMaxGaps))
+            fail(where, "expected at most " + std::to_string(MeasurementSettings<double>::kMaxGaps) + " gaps, got " +
+                            std::to_string(v->size()));
+        m.gap_count = 0;
+        for (size_t i = 0; i < v->size(); ++i) {
+            Object gap((*v)[i], where + "[" + std::to_string(i) + "]");
+            m.gap_start[m.gap_count] = integer_in(gap.require("first_sample", "a gap needs first_sample and samples"),
+                                                  gap.key_path("first_sample"), 0, 1000000);
+            m.gap_length[m.gap_count] = integer_in(gap.require("samples", "a gap needs first_sample and samples"),
+                                                   gap.key_path("samples"), 1, 1000000);
+            gap.finish();
+            ++m.gap_count;
+        }
+    }
+    if (const json *v = o.find("dropout_handling"))
+        m.dropout_handling = one_of(*v, o.key_path("dropout_handling"), {"bridge", "hold"}) == "bridge"
+                                 ? DropoutHandling::Bridge
+                                 : DropoutHandling::HoldLast;
     o.finish();
 }
 
@@ -455,6 +492,7 @@ void read_study(const json &root, const std::string &base_dir, LoadedStudy &out)
     if (const json *v = o.find("controller")) read_controller(*v, s);
     if (const json *v = o.find("reference")) read_reference(*v, base_dir, out);
     if (const json *v = o.find("disturbance")) read_disturbance(*v, base_dir, out);
+    if (const json *v = o.find("measurement")) read_measurement(*v, s);
     o.finish();
     int h = 0;
     const Status delay = study_delay_steps<double>(s, h);
@@ -558,7 +596,8 @@ std::string study_to_json(const LoadedStudy &loaded) {
                        {"omega0_rad_s", c.omega0_rad_s},
                        {"u_min", limits_to_json(c.u_min)},
                        {"u_max", limits_to_json(c.u_max)},
-                       {"feedforward", c.feedforward}};
+                       {"feedforward", c.feedforward},
+                       {"max_dropouts", c.max_dropouts}};
     const PlantSettings<double> &p = s.plant;
     j["plant"] = {{"kind", plant_kind_name(p.kind)},
                   {"heli", heli_to_json(p.heli)},
@@ -582,6 +621,14 @@ std::string study_to_json(const LoadedStudy &loaded) {
         for (int i = 0; i < 3; ++i) dist[kChannelKeys[i]] = terms_to_json(s.disturbance.channel[i]);
     }
     j["disturbance"] = dist;
+    const MeasurementSettings<double> &m = s.measurement;
+    ordered gaps = ordered::array();
+    for (int i = 0; i < m.gap_count; ++i) gaps.push_back({{"first_sample", m.gap_start[i]}, {"samples", m.gap_length[i]}});
+    j["measurement"] = {{"noise_angle_rad", m.noise_angle_rad},
+                        {"noise_rate_rad_s", m.noise_rate_rad_s},
+                        {"noise_seed", m.noise_seed},
+                        {"dropouts", gaps},
+                        {"dropout_handling", dropout_handling_name(m.dropout_handling)}};
     std::string out;
     write_pretty(j, 0, false, out);
     return out + "\n";

@@ -34,10 +34,10 @@ study plant_mass12 --plant-mass 12 --precision double
 study order1 --omega0 0.5 --order 1
 
 for mode in proposed dob-hold corrected classic none; do
-  echo "fc_host/$mode $("$fc/fc_scenario_host" --mode "$mode" --steps 2000 --rows | grep -v "^dpc_step cost" | sha256sum | cut -d' ' -f1)"
-  echo "fc_host_strict/$mode $("$fc/fc_scenario_host_strict" --mode "$mode" --steps 2000 --rows | grep -v "^dpc_step cost" | sha256sum | cut -d' ' -f1)"
+  echo "fc_host/$mode $("$fc/fc_scenario_host" --mode "$mode" --steps 2000 --rows | grep -v "^dpc_step cost" | sed "s/ sizeof(dpc_t)=[0-9]*//" | sha256sum | cut -d' ' -f1)"
+  echo "fc_host_strict/$mode $("$fc/fc_scenario_host_strict" --mode "$mode" --steps 2000 --rows | grep -v "^dpc_step cost" | sed "s/ sizeof(dpc_t)=[0-9]*//" | sha256sum | cut -d' ' -f1)"
 done
-echo "fc_host/continuous $("$fc/fc_scenario_host" --plant continuous --steps 2000 --rows | grep -v "^dpc_step cost" | sha256sum | cut -d' ' -f1)"
+echo "fc_host/continuous $("$fc/fc_scenario_host" --plant continuous --steps 2000 --rows | grep -v "^dpc_step cost" | sed "s/ sizeof(dpc_t)=[0-9]*//" | sha256sum | cut -d' ' -f1)"
 
 for board in m7 m4; do
   dir="$src/build-$board/firmware"

@@ -52,6 +52,7 @@ inline CParams params_from_config(const dpc_config_t &cfg) {
     p.mode = static_cast<Mode>(raw_enum_value(cfg.mode));
     p.u_min = Eigen::Map<const VecU>(cfg.u_min);
     p.u_max = Eigen::Map<const VecU>(cfg.u_max);
+    p.max_dropouts = cfg.max_dropouts;
     return p;
 }
 
@@ -71,6 +72,7 @@ inline dpc_config_t config_from_params(const CParams &p) {
     c.mode = static_cast<dpc_mode_t>(static_cast<int>(p.mode));
     store_row_major(p.u_min, c.u_min);
     store_row_major(p.u_max, c.u_max);
+    c.max_dropouts = static_cast<std::uint16_t>(p.max_dropouts > 65535u ? 65535u : p.max_dropouts);
     return c;
 }
 

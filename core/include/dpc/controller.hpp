@@ -8,6 +8,14 @@
 //   u(k)   = -K (chi(k) - x_d(k+h)) - Dhat(k) - M_d [+ u_ff], saturated   (3e, eq. 34)
 //   histories of u + M_d, w = u + M_d + Dhat and xp                 (3f)
 //
+// A sample without a measurement (step_dropout) is bridged by the controller's own model:
+// the state it uses is x^(k) = A x_used(k-1) + B [u(k-1-h) + M_d + dhat(k-1)], the one-step
+// prediction from the state used last (measured or bridged) with the input that acted
+// then and the disturbance estimate held; the rest of the step is the same. Run on the
+// bridged state, the observer keeps dhat exactly at its held value over the gap; the first
+// measured sample afterwards moves it by L (x(k) - x^(k)), the whole gap's model error,
+// which then decays as the observer's error dynamics I - L B.
+//
 // Constants (fixed at init) and State (advanced by step) are separate members; the caller
 // owns the object, which holds no pointer and can live in static memory. No heap, no
 // exceptions, no I/O. Every step does the same arithmetic for a given mode. A step whose
@@ -49,6 +57,7 @@ public:
         VecX xp;              ///< [rad, rad/s] delay-horizon prediction xp(k) of x(k+h)
         VecU u;               ///< [input units] applied command u(k), trim included
         std::uint32_t steps;  ///< accepted steps since init or reset (saturates)
+        std::uint32_t dropouts;  ///< consecutive samples bridged without measurement up to this one
     };
 
     /// Non-real-time. Validates everything first; on failure the controller is unchanged.
@@ -60,6 +69,9 @@ public:
         c.mode = p.mode;
         c.h = p.delay_steps;
         c.K = p.K;
+        c.A = p.A;
+        c.B = p.B;
+        c.max_dropouts = p.max_dropouts;
         c.trim = p.trim_input;
         c.u_min = p.u_min;
         c.u_max = p.u_max;
@@ -81,6 +93,9 @@ public:
         s.horizon_input.fill(VecU::Zero());
         s.predictions.fill(VecX::Zero());
         s.last = Recorded{VecU::Zero(), VecU::Zero(), VecX::Zero(), VecU::Zero(), 0};
+        s.state_used = VecX::Zero();
+        s.input_acting = VecU::Zero();
+        s.dropouts = 0;
     }
 
     /// One control period. x = x(k); x_ref = x_d(k+h) (x_d(k) in mode None), any Eigen
@@ -93,7 +108,6 @@ public:
                 VecU &u_out) {
         static_assert(StateVec::SizeAtCompileTime == NX && RefVec::SizeAtCompileTime == NX, "x and x_ref need NX entries");
         const Constants &c = constants_;
-        const State &s = state_;
         if (!c.initialized) {
             u_out.setZero();
             return Status::NotInitialized;
@@ -101,6 +115,63 @@ public:
         if (!(nonfinite_probe(x) == Scalar(0))) return reject(Status::NonFiniteState, u_out);
         if (!(nonfinite_probe(x_ref) == Scalar(0))) return reject(Status::NonFiniteReference, u_out);
         if (u_ff != nullptr && !(nonfinite_probe(*u_ff) == Scalar(0))) return reject(Status::NonFiniteFeedforward, u_out);
+        return advance(x, x_ref, u_ff, u_out, false);
+    }
+
+    /// One control period without a measurement: the state is bridged by the model (see
+    /// the top of this file). At most max_dropouts consecutive ones; past that limit, or
+    /// before the first measured sample since init or reset, DropoutLimit with the safe
+    /// command and nothing changed. Otherwise as step(), whose rules it follows for x_ref,
+    /// u_ff and overflow. Real-time: the same operations at every call of a mode.
+    template <typename RefVec>
+    Status step_dropout(const Eigen::MatrixBase<RefVec> &x_ref, const VecU *u_ff, VecU &u_out) {
+        static_assert(RefVec::SizeAtCompileTime == NX, "x_ref needs NX entries");
+        const Constants &c = constants_;
+        const State &s = state_;
+        if (!c.initialized) {
+            u_out.setZero();
+            return Status::NotInitialized;
+        }
+        if (!(nonfinite_probe(x_ref) == Scalar(0))) return reject(Status::NonFiniteReference, u_out);
+        if (u_ff != nullptr && !(nonfinite_probe(*u_ff) == Scalar(0))) return reject(Status::NonFiniteFeedforward, u_out);
+        if (s.last.steps == 0 || s.dropouts >= c.max_dropouts) return reject(Status::DropoutLimit, u_out);
+        Scalar Ax[NX], Bw[NX];
+        mat_vec(c.A, s.state_used, Ax);
+        mat_vec(c.B, s.input_acting + s.last.dhat, Bw);
+        VecX bridged;
+        DPC_UNROLL
+        for (int r = 0; r < NX; ++r) bridged(r) = Ax[r] + Bw[r];
+        return advance(bridged, x_ref, u_ff, u_out, true);
+    }
+
+    /// The command returned by a rejected step: the trim -M_d (zero net moment as modelled),
+    /// clamped to the input limits. (A never-initialized controller returns zeros.)
+    VecU safe_command() const {
+        const Constants &c = constants_;
+        // 0 - trim rather than -trim: zero entries come out as +0, not -0.
+        return c.initialized ? VecU((VecU::Zero() - c.trim).cwiseMax(c.u_min).cwiseMin(c.u_max)) : VecU::Zero();
+    }
+
+    /// What the last accepted step computed (xp(k) is read back from its history).
+    Telemetry telemetry() const {
+        const Recorded &r = state_.last;
+        return Telemetry{r.dhat, r.dpred, r.chi, state_.predictions.newest(0), r.u, r.steps, state_.dropouts};
+    }
+    bool initialized() const { return constants_.initialized; }
+    Mode mode() const { return constants_.mode; }
+    int delay_steps() const { return constants_.h; }
+    const Horizon &horizon() const { return constants_.horizon; }
+    const Predictor &predictor() const { return constants_.predictor; }
+    const Observer &observer() const { return constants_.observer; }
+
+private:
+    /// The step of MODEL.md section 3 on the state x (measured, or bridged by step_dropout),
+    /// with finite inputs.
+    template <typename StateVec, typename RefVec>
+    DPC_ALWAYS_INLINE Status advance(const Eigen::MatrixBase<StateVec> &x, const Eigen::MatrixBase<RefVec> &x_ref,
+                                     const VecU *u_ff, VecU &u_out, bool bridged) {
+        const Constants &c = constants_;
+        const State &s = state_;
         const int h = c.h;
 
         // (3c) xp(k) = A^h x(k) + sum A^i B w(k-1-i), first: the horizon loop then has no
@@ -115,7 +186,8 @@ public:
         // (3a) disturbance observer, fed with the input acting now: u(k-h) + M_d.
         VecU dhat;
         typename Observer::State observer_next;
-        c.observer.update(s.observer, x, s.net_input.newest(h - 1), dhat, observer_next);
+        const VecU &input_acting = s.net_input.newest(h - 1);
+        c.observer.update(s.observer, x, input_acting, dhat, observer_next);
 
         // (3b) the disturbance the mode lets into the prediction and the control law.
         // The predictor's next state goes straight into its spare buffer: a rejected step
@@ -175,6 +247,9 @@ public:
 
         // (3f) commit.
         State &w = state_;
+        w.state_used = x;
+        w.input_acting = input_acting;  // read before the push below moves the history
+        w.dropouts = bridged ? s.dropouts + 1u : 0u;
         w.observer = observer_next;
         if (c.mode == Mode::Proposed) w.predictor_current = predictor_next;
         w.net_input.push(net_input);
@@ -190,32 +265,14 @@ public:
         return Status::Ok;
     }
 
-    /// The command returned by a rejected step: the trim -M_d (zero net moment as modelled),
-    /// clamped to the input limits. (A never-initialized controller returns zeros.)
-    VecU safe_command() const {
-        const Constants &c = constants_;
-        // 0 - trim rather than -trim: zero entries come out as +0, not -0.
-        return c.initialized ? VecU((VecU::Zero() - c.trim).cwiseMax(c.u_min).cwiseMin(c.u_max)) : VecU::Zero();
-    }
-
-    /// What the last accepted step computed (xp(k) is read back from its history).
-    Telemetry telemetry() const {
-        const Recorded &r = state_.last;
-        return Telemetry{r.dhat, r.dpred, r.chi, state_.predictions.newest(0), r.u, r.steps};
-    }
-    bool initialized() const { return constants_.initialized; }
-    Mode mode() const { return constants_.mode; }
-    int delay_steps() const { return constants_.h; }
-    const Horizon &horizon() const { return constants_.horizon; }
-    const Predictor &predictor() const { return constants_.predictor; }
-    const Observer &observer() const { return constants_.observer; }
-
-private:
     struct Constants {
         bool initialized = false;
         Mode mode;
         int h;
         MatUX K;
+        typename D::MatXX A;  ///< the model, for bridging a dropout
+        typename D::MatXU B;
+        std::uint32_t max_dropouts;
         VecU trim;
         VecU u_min, u_max;
         Observer observer;
@@ -237,6 +294,9 @@ private:
         RingBuffer<VecU, Capacity> horizon_input;  ///< w(j) = u(j) + M_d + Dhat(j) (Dhat only in proposed)
         RingBuffer<VecX, Capacity> predictions;    ///< xp(j)
         Recorded last;
+        VecX state_used;       ///< the state the last accepted step used (measured or bridged)
+        VecU input_acting;     ///< u(k-h) + M_d at that step: the input acting on the plant then
+        std::uint32_t dropouts;  ///< consecutive bridged steps up to the last accepted one
     };
 
     Status reject(Status why, VecU &u_out) const {

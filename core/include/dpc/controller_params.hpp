@@ -2,6 +2,7 @@
 // controller copies what it needs at init and never refers back to it.
 #pragma once
 
+#include <cstdint>
 #include <limits>
 
 #include "dpc/dims.hpp"
@@ -25,6 +26,7 @@ struct ControllerParams {
     Mode mode;
     typename D::VecU u_min;                ///< [input units] lower limits, -Inf for none
     typename D::VecU u_max;                ///< [input units] upper limits, +Inf for none
+    std::uint32_t max_dropouts = 0;        ///< [samples] consecutive samples step_dropout may bridge
 };
 
 /// Limits that never bind.

@@ -12,7 +12,8 @@
  *     dpc_status_t; dpc_status_str() names every value.
  *
  * Real-time class
- *   dpc_step, dpc_telemetry, dpc_safe_command: real-time, bounded and data-independent.
+ *   dpc_step, dpc_step_dropout, dpc_telemetry, dpc_safe_command: real-time, bounded and
+ *   data-independent.
  *   dpc_init, dpc_reset, dpc_config_paper, dpc_heli_model, dpc_delay_steps: init-time.
  *   dpc_status_str, dpc_mode_str, dpc_reference_lead: pure, callable any time.
  *
@@ -75,8 +76,10 @@ typedef enum {
     DPC_ERR_STEP_OVERFLOW = -18,         /**< dpc_step: finite inputs but the arithmetic overflowed (the
                                               command before saturation, or a value the step
                                               stores: prediction, observer or predictor state) */
-    DPC_ERR_MISALIGNED = -19             /**< self is not DPC_STORAGE_ALIGNMENT-aligned: a cast buffer, not a
+    DPC_ERR_MISALIGNED = -19,            /**< self is not DPC_STORAGE_ALIGNMENT-aligned: a cast buffer, not a
                                               dpc_t object; nothing is read or written through it */
+    DPC_ERR_DROPOUT_LIMIT = -22          /**< dpc_step_dropout: more than max_dropouts samples in a row without a
+                                              measurement, or none since dpc_init / dpc_reset */
 } dpc_status_t;
 
 /** A fixed sentence for every status; "unknown status code" for other values. Never NULL. */
@@ -99,11 +102,14 @@ typedef struct {
     dpc_mode_t mode;         /**< which controller runs (see dpc_mode_t) */
     float u_min[3]; /**< [input units] lower limits on u (trim included); -INFINITY for none */
     float u_max[3]; /**< [input units] upper limits on u; +INFINITY for none */
+    uint16_t max_dropouts; /**< [samples] how many samples in a row dpc_step_dropout may bridge
+                                without a measurement (0: none) */
 } dpc_config_t;
 
 /** The paper's Sec. IV configuration (MODEL.md section 5): T = 0.01 s, h = 30, Euler model
  *  of the paper's helicopter with m = 10 kg and C_mr = 3.8 N m as a known trim, Table II's
- *  K and L, r = 2, omega0 = 0.35 rad/s, PROPOSED mode, no saturation. NULL: no effect. */
+ *  K and L, r = 2, omega0 = 0.35 rad/s, PROPOSED mode, no saturation; dropouts bridged for
+ *  up to 0.5 s (max_dropouts = 50). NULL: no effect. */
 void dpc_config_paper(dpc_config_t *cfg);
 
 /** Helicopter parameters (Table I of the paper plus mass and counter torque). */
@@ -153,7 +159,7 @@ dpc_status_t dpc_reference_lead(dpc_mode_t mode, uint16_t delay_steps, uint16_t 
  *  120 B per delay sample (the A^i B table and three histories), 32 B per predictor term
  *  (two state buffers and two coefficient vectors) and the fixed part. The library checks
  *  at compile time that the controller fits with < 256 B to spare. */
-#define DPC_STORAGE_BYTES ((120u * DPC_MAX_DELAY + 32u * (DPC_MAX_ORDER + 1u) + 800u + 15u) / 16u * 16u)
+#define DPC_STORAGE_BYTES ((120u * DPC_MAX_DELAY + 32u * (DPC_MAX_ORDER + 1u) + 1060u + 15u) / 16u * 16u)
 
 /** Every function taking a dpc_t checks that it sits on this boundary (DPC_ERR_MISALIGNED
  *  otherwise). A dpc_t object has it; a dpc_t pointer cast from a byte buffer may not. */
@@ -212,6 +218,22 @@ void dpc_reset(dpc_t *self);
  *  the safe command is applied; call dpc_reset() before resuming closed-loop control. */
 dpc_status_t dpc_step(dpc_t *self, const float x[6], const float x_ref[6], const float u_ff[3], float u_out[3]);
 
+/** One control period at sample k without a measurement of x(k) (a dropped sensor
+ *  sample): the controller bridges it with its own model. The state it uses is the one-step
+ *  model prediction from the state the last accepted step used (measured or bridged):
+ *      x^(k) = A x_used(k-1) + B [u(k-1-h) + Md + dhat(k-1)],
+ *  with the input that acted on the plant then and the disturbance estimate it held; the
+ *  rest is dpc_step on x^(k). Run on x^(k), the observer holds dhat(k) = dhat(k-1) exactly
+ *  over the gap; the first measured sample afterwards moves dhat by L (x(k) - x^(k)), the
+ *  whole gap's model error, which decays as the observer's error dynamics I - L B.
+ *    x_ref, u_ff, u_out  as dpc_step.
+ *  At most cfg.max_dropouts samples in a row are bridged. Past that limit, or before the
+ *  first measured dpc_step since dpc_init or dpc_reset, it returns DPC_ERR_DROPOUT_LIMIT
+ *  with the safe command and changes nothing; the next dpc_step with a measurement resumes
+ *  normally (no dpc_reset needed). NULL pointers, misalignment, NaN/Inf in x_ref or u_ff and
+ *  overflow are rejected as by dpc_step, with the same statuses and the same guarantees. */
+dpc_status_t dpc_step_dropout(dpc_t *self, const float x_ref[6], const float u_ff[3], float u_out[3]);
+
 /** What the last accepted step computed (zeros before the first). */
 typedef struct {
     float dhat[3];  /**< [input units] disturbance estimate dhat(k) */
@@ -221,6 +243,8 @@ typedef struct {
     float xp[6];    /**< [rad, rad/s] prediction xp(k) of x(k+h); 0 in DPC_MODE_NONE */
     float u[3];     /**< [input units] command u(k), trim included */
     uint32_t steps; /**< accepted steps since init or reset (saturates at UINT32_MAX) */
+    uint32_t dropouts; /**< consecutive samples bridged by dpc_step_dropout up to the last accepted step (0 after a
+                            measured one) */
 } dpc_telemetry_t;
 
 /** Errors: DPC_ERR_NULL_POINTER, DPC_ERR_MISALIGNED, DPC_ERR_NOT_INITIALIZED; on each, *out

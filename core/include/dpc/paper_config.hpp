@@ -15,6 +15,9 @@ struct PaperSettings {
     static constexpr Scalar delay_s = Scalar(0.3);           ///< [s] h_c (h = h_c / T = 30 samples)
     static constexpr int predictor_order = 2;                ///< r
     static constexpr Scalar omega0_rad_s = Scalar(0.35);     ///< [rad/s]
+    /// [s] how long a measurement dropout may be bridged by the model (not the paper's:
+    /// ours; 50 samples at T = 0.01 s)
+    static constexpr Scalar dropout_bridge_s = Scalar(0.5);
 };
 
 /// Table II: u = -K (chi - x_ref).
@@ -49,6 +52,7 @@ void paper_controller_choices(ControllerParams<Scalar, 6, 3> &out) {
     out.mode = Mode::Proposed;
     out.u_min = no_input_limit<Scalar, 3>(false);
     out.u_max = no_input_limit<Scalar, 3>(true);
+    out.max_dropouts = static_cast<std::uint32_t>(std::lround(S::dropout_bridge_s / S::sample_period_s));
 }
 
 /// Controller parameters of Sec. IV for the helicopter `heli` (proposed mode, no limits).

@@ -83,7 +83,7 @@ TEST_CASE("the guard works: a dynamic-size Eigen product under the ban throws, a
 }
 
 // No doctest assertion runs inside a ban: statuses are collected and checked afterwards.
-TEST_CASE("C API init and 2000 steps in every mode perform no allocation") {
+TEST_CASE("C API init and 2000 steps (measured and bridged) in every mode perform no allocation") {
     static dpc_t ctl;
     dpc_config_t cfg;
     dpc_config_paper(&cfg);
@@ -112,7 +112,9 @@ TEST_CASE("C API init and 2000 steps in every mode perform no allocation") {
                     x[i] = static_cast<float>(plant.state()(i));
                     ref[i] = static_cast<float>(xd(i));
                 }
-                all_ok &= dpc_step(&ctl, x, ref, (k % 2) ? ff : nullptr, u) == DPC_OK;
+                const bool dropped = k % 97 >= 90;  // a 7-sample gap every 97 samples, bridged
+                all_ok &= (dropped ? dpc_step_dropout(&ctl, ref, (k % 2) ? ff : nullptr, u)
+                                   : dpc_step(&ctl, x, ref, (k % 2) ? ff : nullptr, u)) == DPC_OK;
                 plant.advance(Plant::VecU(u[0], u[1], u[2]), disturbance);
             }
             dpc_telemetry_t t;

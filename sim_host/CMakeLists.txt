@@ -40,3 +40,17 @@ add_executable(dpc_bench bench/dpc_bench.cpp)
 target_link_libraries(dpc_bench PRIVATE dpc_study)
 target_include_directories(dpc_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bench)
 dpc_set_warnings(dpc_bench)
+
+# The Monte Carlo campaign (dpc_campaign): perturbed plants, every controller, shards.
+add_library(dpc_campaign_lib STATIC campaign/campaign.cpp)
+target_include_directories(dpc_campaign_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/campaign)
+target_link_libraries(dpc_campaign_lib PUBLIC dpc_study)
+find_package(Threads REQUIRED)
+target_link_libraries(dpc_campaign_lib PUBLIC Threads::Threads)
+dpc_set_warnings(dpc_campaign_lib)
+add_executable(dpc_campaign campaign/dpc_campaign.cpp)
+target_link_libraries(dpc_campaign PRIVATE dpc_campaign_lib)
+target_compile_definitions(dpc_campaign PRIVATE
+  DPC_PYTHON="${DPC_PYTHON_EXECUTABLE}"
+  DPC_CAMPAIGN_PLOT="${CMAKE_CURRENT_SOURCE_DIR}/plot/plot_campaign.py")
+dpc_set_warnings(dpc_campaign)

@@ -20,10 +20,11 @@ add_executable(dpc_tests
   test_servo_lag.cpp
   test_measurement_noise.cpp
   test_dropout.cpp
+  test_campaign.cpp
   c_api_from_c.c)
 target_include_directories(dpc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(dpc_tests PRIVATE DPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(dpc_tests PRIVATE dpc::dpc dpc::core dpc_sim_cli doctest::doctest)
+target_link_libraries(dpc_tests PRIVATE dpc::dpc dpc::core dpc_sim_cli dpc_campaign_lib doctest::doctest)
 dpc_set_warnings(dpc_tests)
 add_test(NAME unit COMMAND dpc_tests)
 
@@ -47,3 +48,9 @@ add_test(NAME storage_formula_extremes
                  "-DCASES=1:0|1:16|3:7|64:4|65535:16"
                  -P "${CMAKE_CURRENT_SOURCE_DIR}/storage/check_storage_formula.cmake")
 set_tests_properties(storage_formula_extremes PROPERTIES TIMEOUT 600)
+
+# The Monte Carlo campaign: the short CI campaign, whole and as two merged shards, equal bit for bit.
+add_test(NAME campaign_shards_merge
+         COMMAND "${CMAKE_COMMAND}" -DEXE=$<TARGET_FILE:dpc_campaign> -DRUNS=50
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/campaign -P ${CMAKE_CURRENT_SOURCE_DIR}/campaign/check_shards.cmake)
+set_tests_properties(campaign_shards_merge PROPERTIES TIMEOUT 600)

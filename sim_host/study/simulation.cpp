@@ -122,6 +122,17 @@ std::unique_ptr<ControllerUnderTest> make_controller(const Study<double> &s, Pre
 }  // namespace
 
 SimResult run_simulation(const Study<double> &s, Precision precision) {
+    std::vector<Sample> samples;
+    samples.reserve(static_cast<size_t>(s.steps > 0 ? s.steps : 0));
+    SimResult r = simulate(s, precision, [&samples](const Sample &row) {
+        samples.push_back(row);
+        return true;
+    });
+    r.samples = std::move(samples);
+    return r;
+}
+
+SimResult simulate(const Study<double> &s, Precision precision, const SampleSink &sink) {
     SimResult r;
     r.study = s;
     r.precision = precision;
@@ -157,7 +168,6 @@ SimResult run_simulation(const Study<double> &s, Precision precision) {
     const Reference<double> ref(s.reference, s.sample_period_s);
     const long lead = reference_lead(s.controller.mode, r.delay_steps);
 
-    r.samples.reserve(static_cast<size_t>(s.steps > 0 ? s.steps : 0));
     D::VecX last_measured = D::VecX::Zero();
     for (long k = 0; k < s.steps; ++k) {
         const D::VecX x = plant->state();
@@ -194,7 +204,11 @@ SimResult run_simulation(const Study<double> &s, Precision precision) {
         copy_to(row.dpred, t.dpred);
         copy_to(row.chi, t.chi);
         copy_to(row.xp, t.xp);
-        r.samples.push_back(row);
+        if (!sink(row)) {
+            r.stopped_at = k + 1;
+            r.stop_reason = "the run's observer ended it";
+            break;
+        }
         plant->advance(u);
         if (!all_finite(plant->state())) {
             r.stopped_at = k + 1;

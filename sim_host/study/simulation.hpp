@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <vector>
 
 #include "dpc/status.hpp"
@@ -38,8 +39,14 @@ struct SimResult {
     std::vector<Sample> samples;
 };
 
-/// Runs the study. Never throws for a controller or model error: those are reported in
-/// init_status / stop_status and end the run.
+/// Runs the study and keeps every sample. Never throws for a controller or model error:
+/// those are reported in init_status / stop_status and end the run.
 SimResult run_simulation(const Study<double> &study, Precision precision);
+
+/// Receives each sample as it is recorded; returning false ends the run after it.
+using SampleSink = std::function<bool(const Sample &)>;
+
+/// The same run, handing each sample to `sink` instead of keeping it (samples stays empty).
+SimResult simulate(const Study<double> &study, Precision precision, const SampleSink &sink);
 
 }  // namespace dpc::sim

@@ -1,0 +1,97 @@
+// A Monte Carlo campaign: N closed loops of a study, each on a plant drawn around the
+// study's own (inertias, S and gamma within +-20 %, mass uniform in 8..15 kg, true delay
+// h + {-2..+2} samples) with measurement noise, every controller mode flown on the same
+// draws. Run i's numbers come from its own substreams of the campaign seed
+// (measurement_noise.hpp), so a run is the same whatever thread, order or shard runs it.
+// Host only.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dpc/mode.hpp"
+#include "simulation.hpp"
+#include "study_file.hpp"
+
+namespace dpc::sim {
+
+/// What a campaign draws and how it runs. The defaults are issue 8's campaign.
+struct CampaignSpec {
+    LoadedStudy base;                       ///< the study each run perturbs (controller, reference, ...)
+    long runs = 1000;                       ///< N
+    std::uint64_t seed = 1;                 ///< the campaign seed
+    std::vector<Mode> modes{Mode::Proposed, Mode::DobHold, Mode::Corrected, Mode::Classic, Mode::None};
+    double inertia_spread = 0.2;            ///< [-] Ixx, Iyy, Izz, Ixz each times U(1 - s, 1 + s)
+    double rotor_spread = 0.2;              ///< [-] S_beta and gamma_beta each times U(1 - s, 1 + s)
+    double mass_min_kg = 8, mass_max_kg = 15;  ///< [kg] uniform
+    int delay_error_max = 2;                ///< [samples] true delay h + U{-e..+e}
+    double noise_angle_rad = 0.1 * 3.14159265358979323846 / 180;  ///< 0.1 deg
+    double noise_rate_rad_s = 0.5 * 3.14159265358979323846 / 180;  ///< 0.5 deg/s
+    double bound_rad = 90 * 3.14159265358979323846 / 180;        ///< a run stays bounded below 90 deg
+    Precision precision = Precision::Float;
+    std::string study_id;                   ///< names the base study in runs.csv (study_fingerprint)
+};
+
+/// A short fingerprint of a study (FNV-1a of its study file text), so that shards of
+/// campaigns on different studies cannot be merged.
+std::string study_fingerprint(const LoadedStudy &study);
+
+/// The draws of one run (the same for every mode).
+struct RunDraw {
+    long index = 0;
+    double Ixx_factor = 1, Iyy_factor = 1, Izz_factor = 1, Ixz_factor = 1;
+    double S_factor = 1, gamma_factor = 1;
+    double mass_kg = 10;
+    int delay_error = 0;  ///< [samples] true delay - h
+    std::uint64_t noise_seed = 0;
+};
+
+/// One run of one mode.
+struct RunRecord {
+    RunDraw draw;
+    Mode mode = Mode::Proposed;
+    bool bounded = false;                 ///< every angle stayed below the bound
+    std::array<double, 3> last60_rms_deg{};  ///< last-60 % RMS tracking error per axis (inf if unbounded)
+};
+
+/// The draws of run i of the campaign (a pure function of the seed and i).
+RunDraw draw_run(const CampaignSpec &spec, long index);
+
+/// The base study with run i's plant and noise.
+Study<double> study_of_run(const CampaignSpec &spec, const RunDraw &draw);
+
+/// Flies run i in `mode`.
+RunRecord fly(const CampaignSpec &spec, const RunDraw &draw, Mode mode);
+
+/// Runs [first, last) of the campaign in every mode, on `threads` threads (0: every core),
+/// ordered by run index then mode. The same records whatever the thread count.
+std::vector<RunRecord> run_campaign(const CampaignSpec &spec, long first, long last, unsigned threads);
+
+/// Per mode: the bounded fraction, its split by delay error, and the median and 95th
+/// percentile of the last-60 % RMS per axis (an unbounded run counts as infinite).
+struct ModeSummary {
+    Mode mode = Mode::Proposed;
+    long runs = 0;
+    double bounded_fraction = 0;
+    std::array<double, 3> median_deg{}, p95_deg{};
+    std::vector<int> delay_errors;          ///< -e .. +e
+    std::vector<double> bounded_by_delay;   ///< bounded fraction at each delay error
+    std::vector<long> runs_by_delay;
+};
+std::vector<ModeSummary> summarize(const CampaignSpec &spec, const std::vector<RunRecord> &records);
+
+/// runs.csv: one row per run and mode, round-trip exact (%.17g), with a header naming the
+/// campaign (seed, runs, draws) so that shards can be checked against each other.
+std::string runs_csv_header(const CampaignSpec &spec);
+bool write_runs_csv(const CampaignSpec &spec, const std::vector<RunRecord> &records, const std::string &path);
+/// Reads a runs.csv; "" on success, else the message naming the file and line.
+std::string read_runs_csv(const std::string &path, std::string &header, std::vector<RunRecord> &records);
+
+/// campaign.md, campaign.csv and campaign.json from the records (the same bytes for the
+/// same records, however they were produced).
+bool write_campaign_tables(const CampaignSpec &spec, const std::vector<ModeSummary> &summary,
+                           const std::string &dir);
+
+}  // namespace dpc::sim

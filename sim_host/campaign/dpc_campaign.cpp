@@ -1,0 +1,274 @@
+// dpc_campaign: the Monte Carlo robustness campaign of a study (see --help).
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <climits>
+#include <cstring>
+#include <thread>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "campaign.hpp"
+#include "sim/paper_study.hpp"
+
+extern char **environ;
+
+namespace fs = std::filesystem;
+using namespace dpc::sim;
+
+namespace {
+
+constexpr int kExitWriteFailed = 1;
+constexpr int kExitUsage = 2;
+
+const char *const kUsage =
+    "usage: dpc_campaign [--config STUDY.json] [--runs N] [--seed S] [--steps N] [--threads T]\n"
+    "                    [--shard I/N] [--precision float|double] [--no-plots] --out DIR\n"
+    "       dpc_campaign merge [--no-plots] --out DIR SHARD_DIR...\n"
+    "\n"
+    "Flies N closed loops of the study (default: the paper study) on plants drawn around the\n"
+    "study's: Ixx, Iyy, Izz, Ixz, S and gamma each times U(0.8, 1.2), mass U(8, 15) kg, true\n"
+    "delay h + U{-2..+2} samples, measurement noise 0.1 deg and 0.5 deg/s. Every controller\n"
+    "mode flies the same draws. Run i draws from its own substreams of the seed, so the\n"
+    "results do not depend on threads, order or shards.\n"
+    "\n"
+    "Writes DIR/runs.csv (every run and mode), DIR/campaign.{md,csv,json} (per controller:\n"
+    "bounded fraction, median and 95th percentile of the last-60 % RMS error per axis with an\n"
+    "unbounded run counted as infinite, the bounded fraction by delay error) and\n"
+    "DIR/campaign.png (box plots).\n"
+    "\n"
+    "  --config FILE   the study the runs perturb (its controller, reference, disturbance, ...)\n"
+    "  --runs N        runs, 1..10000000 (default 1000)\n"
+    "  --seed S        campaign seed (default 1)\n"
+    "  --steps N       samples per run (default: the study's)\n"
+    "  --threads T     worker threads (default: every core)\n"
+    "  --shard I/N     run only slice I of N (0 <= I < N): runs [I R / N, (I+1) R / N); writes\n"
+    "                  DIR/runs.csv only. 'dpc_campaign merge' combines the slices into the\n"
+    "                  tables and figure of the whole campaign, bit for bit\n"
+    "  --precision P   float: libdpc through the C API (default); double: the C++ core\n"
+    "  --no-plots      skip the figure\n"
+    "\n"
+    "Exit status: 0 done, 1 could not write, 2 bad command line, study or shard set.\n";
+
+bool parse_long(const std::string &s, long lo, long hi, long &v) {
+    if (s.empty() || std::isspace(static_cast<unsigned char>(s.front()))) return false;
+    char *end = nullptr;
+    errno = 0;
+    v = std::strtol(s.c_str(), &end, 10);
+    return errno == 0 && end == s.c_str() + s.size() && v >= lo && v <= hi;
+}
+
+int plot(const fs::path &dir) {
+    const char *python = std::getenv("DPC_PYTHON");
+    std::string interpreter = python != nullptr ? python : DPC_PYTHON, script = DPC_CAMPAIGN_PLOT, out = dir.string();
+    char *const args[] = {interpreter.data(), script.data(), out.data(), nullptr};
+    pid_t pid = 0;
+    int status = 0;
+    if (posix_spawnp(&pid, interpreter.c_str(), nullptr, nullptr, args, environ) != 0 || waitpid(pid, &status, 0) != pid ||
+        !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        std::fprintf(stderr, "dpc_campaign: error: plotting failed (%s %s)\n", interpreter.c_str(), script.c_str());
+        return kExitWriteFailed;
+    }
+    return 0;
+}
+
+/// runs.csv, the tables and the figure of a whole campaign from its records.
+int write_results(const CampaignSpec &spec, const std::vector<RunRecord> &records, const fs::path &dir, bool plots) {
+    if (!write_runs_csv(spec, records, (dir / "runs.csv").string()) ||
+        !write_campaign_tables(spec, summarize(spec, records), dir.string())) {
+        std::fprintf(stderr, "dpc_campaign: error: cannot write the results in %s\n", dir.c_str());
+        return kExitWriteFailed;
+    }
+    std::printf("wrote %s\n", (dir / "campaign.md").c_str());
+    return plots ? plot(dir) : 0;
+}
+
+int merge(const std::vector<std::string> &args) {
+    bool plots = true;
+    std::string out;
+    std::vector<std::string> shards;
+    for (size_t i = 0; i < args.size(); ++i) {
+        if (args[i] == "--no-plots") {
+            plots = false;
+        } else if (args[i] == "--out") {
+            if (i + 1 >= args.size()) break;
+            out = args[++i];
+        } else {
+            shards.push_back(args[i]);
+        }
+    }
+    if (out.empty() || shards.empty()) {
+        std::fprintf(stderr, "dpc_campaign: error: merge needs --out DIR and at least one shard directory\n");
+        return kExitUsage;
+    }
+    std::string header;
+    std::vector<RunRecord> all;
+    for (const std::string &dir : shards) {
+        std::string h;
+        std::vector<RunRecord> part;
+        const std::string error = read_runs_csv((fs::path(dir) / "runs.csv").string(), h, part);
+        if (!error.empty()) {
+            std::fprintf(stderr, "dpc_campaign: error: %s\n", error.c_str());
+            return kExitUsage;
+        }
+        if (!header.empty() && h != header) {
+            std::fprintf(stderr, "dpc_campaign: error: %s/runs.csv is of another campaign ('%s', not '%s')\n", dir.c_str(),
+                         h.c_str(), header.c_str());
+            return kExitUsage;
+        }
+        header = h;
+        all.insert(all.end(), part.begin(), part.end());
+    }
+    // the campaign's settings, from the shards' common header
+    CampaignSpec spec;
+    spec.base = LoadedStudy{paper_study<double>(), {}, "", ""};
+    unsigned long long seed = 0;
+    long runs = 0, steps = 0;
+    char modes[128] = {0}, precision[16] = {0};
+    if (std::sscanf(header.c_str(), "# dpc_campaign runs=%ld seed=%llu", &runs, &seed) != 2) {
+        std::fprintf(stderr, "dpc_campaign: error: cannot read the campaign line '%s'\n", header.c_str());
+        return kExitUsage;
+    }
+    char study[32] = {0};
+    const size_t at_study = header.find(" study=");
+    if (at_study == std::string::npos ||
+        std::sscanf(header.c_str() + at_study, " study=%31s steps=%ld precision=%15s modes=%127s", study, &steps,
+                    precision, modes) != 4) {
+        std::fprintf(stderr, "dpc_campaign: error: cannot read the campaign line '%s'\n", header.c_str());
+        return kExitUsage;
+    }
+    spec.runs = runs;
+    spec.seed = seed;
+    spec.study_id = study;
+    spec.base.study.steps = steps;
+    spec.precision = std::string(precision) == "double" ? Precision::Double : Precision::Float;
+    spec.modes.clear();
+    for (const char *m = modes; *m != '\0';) {
+        const char *comma = std::strchr(m, ',');
+        const std::string name = comma ? std::string(m, comma) : std::string(m);
+        for (int i = 0; i <= 4; ++i)
+            if (name == dpc::mode_name(static_cast<dpc::Mode>(i))) spec.modes.push_back(static_cast<dpc::Mode>(i));
+        m = comma ? comma + 1 : m + std::strlen(m);
+    }
+    if (runs_csv_header(spec) != header) {
+        std::fprintf(stderr, "dpc_campaign: error: the shards were drawn with settings this merge does not know: '%s'\n",
+                     header.c_str());
+        return kExitUsage;
+    }
+    // every run exactly once per mode
+    std::stable_sort(all.begin(), all.end(), [&](const RunRecord &a, const RunRecord &b) {
+        const auto pos = [&](dpc::Mode m) { return std::find(spec.modes.begin(), spec.modes.end(), m) - spec.modes.begin(); };
+        return a.draw.index != b.draw.index ? a.draw.index < b.draw.index : pos(a.mode) < pos(b.mode);
+    });
+    if (all.size() != static_cast<size_t>(runs) * spec.modes.size()) {
+        std::fprintf(stderr, "dpc_campaign: error: the shards hold %zu records, the campaign has %ld runs of %zu modes\n",
+                     all.size(), runs, spec.modes.size());
+        return kExitUsage;
+    }
+    for (size_t i = 0; i < all.size(); ++i) {
+        const long run = static_cast<long>(i / spec.modes.size());
+        if (all[i].draw.index != run || all[i].mode != spec.modes[i % spec.modes.size()]) {
+            std::fprintf(stderr, "dpc_campaign: error: run %ld is missing or given twice in the shards\n", run);
+            return kExitUsage;
+        }
+    }
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    return write_results(spec, all, out, plots);
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+    const std::vector<std::string> args(argv + 1, argv + argc);
+    if (!args.empty() && args[0] == "merge") return merge(std::vector<std::string>(args.begin() + 1, args.end()));
+    CampaignSpec spec;
+    spec.base = LoadedStudy{paper_study<double>(), {}, "", ""};
+    std::string out, config;
+    long threads = 0, shard = 0, shards = 1, steps = 0;
+    bool plots = true;
+    for (size_t i = 0; i < args.size(); ++i) {
+        const std::string &a = args[i];
+        const bool has_value = i + 1 < args.size();
+        long v = 0;
+        std::string error;
+        if (a == "--help" || a == "-h") {
+            std::fputs(kUsage, stdout);
+            return 0;
+        } else if (a == "--no-plots") {
+            plots = false;
+        } else if (a == "--out" && has_value) {
+            out = args[++i];
+        } else if (a == "--config" && has_value) {
+            config = args[++i];
+        } else if (a == "--runs" && has_value && parse_long(args[i + 1], 1, 10000000L, v)) {
+            spec.runs = v;
+            ++i;
+        } else if (a == "--seed" && has_value && parse_long(args[i + 1], 0, LONG_MAX, v)) {
+            spec.seed = static_cast<std::uint64_t>(v);
+            ++i;
+        } else if (a == "--steps" && has_value && parse_long(args[i + 1], 1, 1000000L, v)) {
+            steps = v;
+            ++i;
+        } else if (a == "--threads" && has_value && parse_long(args[i + 1], 1, 1024, v)) {
+            threads = v;
+            ++i;
+        } else if (a == "--precision" && has_value && (args[i + 1] == "float" || args[i + 1] == "double")) {
+            spec.precision = args[++i] == "float" ? Precision::Float : Precision::Double;
+        } else if (a == "--shard" && has_value) {
+            const std::string s = args[++i];
+            const size_t slash = s.find('/');
+            if (slash == std::string::npos || !parse_long(s.substr(0, slash), 0, 1000000L, shard) ||
+                !parse_long(s.substr(slash + 1), 1, 1000000L, shards) || shard >= shards) {
+                std::fprintf(stderr, "dpc_campaign: error: --shard needs I/N with 0 <= I < N\n");
+                return kExitUsage;
+            }
+        } else {
+            std::fprintf(stderr, "dpc_campaign: error: bad or incomplete argument '%s' (see --help)\n", a.c_str());
+            return kExitUsage;
+        }
+    }
+    if (out.empty()) {
+        std::fprintf(stderr, "dpc_campaign: error: --out DIR is required (see --help)\n");
+        return kExitUsage;
+    }
+    if (!config.empty()) {
+        const std::string error = read_study_file(config, spec.base);
+        if (!error.empty()) {
+            std::fprintf(stderr, "dpc_campaign: error: %s\n", error.c_str());
+            return kExitUsage;
+        }
+    }
+    if (steps > 0) spec.base.study.steps = steps;
+    spec.study_id = study_fingerprint(spec.base);
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec) {
+        std::fprintf(stderr, "dpc_campaign: error: cannot create %s: %s\n", out.c_str(), ec.message().c_str());
+        return kExitWriteFailed;
+    }
+    const long first = spec.runs * shard / shards, last = spec.runs * (shard + 1) / shards;
+    const unsigned workers = threads > 0 ? static_cast<unsigned>(threads) : std::max(1u, std::thread::hardware_concurrency());
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::vector<RunRecord> records = run_campaign(spec, first, last, workers);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("runs %ld..%ld of %ld, %zu controllers, %u threads: %.1f s\n", first, last - 1, spec.runs,
+                spec.modes.size(), workers, seconds);
+    if (shards > 1) {
+        if (!write_runs_csv(spec, records, (fs::path(out) / "runs.csv").string())) {
+            std::fprintf(stderr, "dpc_campaign: error: cannot write %s/runs.csv\n", out.c_str());
+            return kExitWriteFailed;
+        }
+        std::printf("wrote shard %ld/%ld to %s/runs.csv; combine with dpc_campaign merge\n", shard, shards, out.c_str());
+        return 0;
+    }
+    return write_results(spec, records, out, plots);
+}

@@ -54,3 +54,10 @@ add_test(NAME campaign_shards_merge
          COMMAND "${CMAKE_COMMAND}" -DEXE=$<TARGET_FILE:dpc_campaign> -DRUNS=50
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/campaign -P ${CMAKE_CURRENT_SOURCE_DIR}/campaign/check_shards.cmake)
 set_tests_properties(campaign_shards_merge PROPERTIES TIMEOUT 600)
+
+# Long runs and determinism (10^7 steps): its own executable, a few seconds in Release.
+add_executable(dpc_long_tests test_main.cpp test_long_run.cpp)
+target_link_libraries(dpc_long_tests PRIVATE dpc_study doctest::doctest)
+dpc_set_warnings(dpc_long_tests)
+add_test(NAME long_run COMMAND dpc_long_tests)
+set_tests_properties(long_run PROPERTIES TIMEOUT 900 LABELS long)

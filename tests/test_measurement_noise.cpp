@@ -13,15 +13,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 #include <random>
 #include <vector>
 
 #include "measurement_noise.hpp"
 #include "support/paper_fixture.hpp"
+#include "support/same_bits.hpp"
 
 using namespace dpc::sim;
+using dpc::test::same_bits;
 using dpc::test::VecX;
 
 namespace {
@@ -74,8 +75,6 @@ std::vector<double> squares(const std::vector<double> &z) {
     return s;
 }
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
 }  // namespace
 
 TEST_CASE("the engine is the standard's mt19937_64: its 10000th output is 9981545732273789042") {
@@ -111,7 +110,7 @@ TEST_CASE("the polar method's deviates equal a recomputation from the raw engine
     NormalStream stream(20240601);
     auto uniform = [&] { return static_cast<double>(engine() >> 11) / 9007199254740992.0; };
     for (int pair = 0; pair < 1000; ++pair) {
-        double v1, v2, s;
+        double v1 = 0, v2 = 0, s = 0;
         do {
             v1 = 2 * uniform() - 1;
             v2 = 2 * uniform() - 1;
@@ -222,8 +221,8 @@ TEST_CASE("the same seed gives the same measurements bit for bit; another seed o
     int differing = 0;
     for (int k = 0; k < 10000; ++k) {
         const VecX ma = a.measure(x), mb = b.measure(x), mc = c.measure(x);
-        REQUIRE(std::memcmp(ma.data(), mb.data(), sizeof(VecX)) == 0);
-        differing += ma != mc;
+        REQUIRE(same_bits(ma, mb));
+        if (ma != mc) ++differing;
     }
     CHECK(differing == 10000);
     MeasurementNoise<float> f1, f2;  // float measurements too
@@ -231,7 +230,7 @@ TEST_CASE("the same seed gives the same measurements bit for bit; another seed o
     REQUIRE(f2.configure(1e-3, 1e-2, 5));
     for (int k = 0; k < 1000; ++k) {
         const Eigen::Matrix<float, 6, 1> m1 = f1.measure(x.cast<float>()), m2 = f2.measure(x.cast<float>());
-        REQUIRE(std::memcmp(m1.data(), m2.data(), sizeof m1) == 0);
+        REQUIRE(same_bits(m1, m2));
     }
 }
 

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <vector>
 
 #include "continuous_plant.hpp"
@@ -15,6 +14,7 @@
 #include "paper_scenario.hpp"
 #include "rk4_plant.hpp"
 #include "support/paper_fixture.hpp"
+#include "support/same_bits.hpp"
 
 using namespace dpc;
 using namespace dpc::sim;
@@ -82,7 +82,7 @@ TEST_CASE("with a whole delay and no servo lag the linear RK4 plant is Continuou
         const VecU u = -trim + VecU(0.01 * dpc::test::wobble(k, 0), 0.01 * dpc::test::wobble(k, 1), dpc::test::wobble(k, 2));
         reference.advance(u, disturbance);
         plant.advance(u, disturbance);
-        REQUIRE(std::memcmp(reference.state().data(), plant.state().data(), sizeof(VecX)) == 0);
+        REQUIRE(dpc::test::same_bits(reference.state(), plant.state()));
     }
 }
 

@@ -5,13 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 
 #include "discrete_plant.hpp"
 #include "paper_scenario.hpp"
 #include "servo_lag.hpp"
 #include "support/paper_fixture.hpp"
+#include "support/same_bits.hpp"
 
 using namespace dpc;
 using namespace dpc::sim;
@@ -20,11 +20,7 @@ using dpc::test::MatXX;
 using dpc::test::VecU;
 using dpc::test::VecX;
 
-namespace {
-
-bool same_bits(const VecU &a, const VecU &b) { return std::memcmp(a.data(), b.data(), sizeof(VecU)) == 0; }
-
-}  // namespace
+using dpc::test::same_bits;
 
 TEST_CASE("the continuous lag settled over uneven intervals follows 1 - exp(-t/tau)") {
     const double tau = 0.05;
@@ -101,8 +97,7 @@ TEST_CASE("tau = 0 passes every command through bit for bit") {
     SampledServoLag<float> sampled_f;
     REQUIRE(sampled_f.configure(0.0f, 0.01f, Eigen::Vector3f::Zero()));
     const Eigen::Vector3f uf(-0.0f, std::numeric_limits<float>::denorm_min(), 3.25f);
-    const Eigen::Vector3f out = sampled_f.filter(uf);
-    CHECK(std::memcmp(out.data(), uf.data(), sizeof uf) == 0);
+    CHECK(same_bits(sampled_f.filter(uf), uf));
 }
 
 TEST_CASE("the lag refuses a negative, NaN or infinite time constant and a bad sample period") {

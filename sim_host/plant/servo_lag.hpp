@@ -96,7 +96,7 @@ public:
     /// What the plant receives for command u(k): the mean of y over sample k. y then
     /// advances to its value at (k+1) T.
     VecU filter(const VecU &u) {
-        const VecU mean = lag_.mean_over(over_sample_, u);
+        VecU mean = lag_.mean_over(over_sample_, u);
         lag_.settle(over_sample_, u);
         return mean;
     }

@@ -9,6 +9,9 @@ packages=(
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib  # Cortex-M builds
   qemu-system-arm                                      # firmware-in-the-loop on emulated M7/M4
   valgrind                                             # host instruction counts (benchmarks)
+  gcovr                                                # coverage of core/ (tests/coverage.sh)
+  clang-14 libclang-rt-14-dev                          # libFuzzer, ASan, UBSan (tests/fuzz/run_fuzz.sh)
+  clang-tidy-14 cppcheck                               # static analysis (tests/static_analysis.sh)
 )
 
 missing=()

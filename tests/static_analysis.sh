@@ -75,7 +75,7 @@ echo "=== clang-tidy ($(clang-tidy-14 --version | grep -o 'version [0-9.]*'))"
 : > "$out/clang-tidy.txt"
 for f in "${sources[@]}"; do
   clang-tidy-14 -p "$out" --quiet --header-filter="$header_regex" "$f" 2>/dev/null \
-    | grep -E '^/.*: (warning|error): ' >> "$out/clang-tidy.txt" || true
+    | grep -E "^${root}/($(IFS='|'; echo "${dirs[*]}"))/.*: (warning|error): " >> "$out/clang-tidy.txt" || true
 done
 sort -u -o "$out/clang-tidy.txt" "$out/clang-tidy.txt"   # a header's finding, once
 

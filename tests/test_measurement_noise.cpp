@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numeric>
 #include <random>
 #include <vector>
 
@@ -33,14 +34,12 @@ constexpr double kSigmas = 5.0;
 std::vector<double> normals(std::uint64_t seed, int n) {
     NormalStream stream(seed);
     std::vector<double> z(static_cast<size_t>(n));
-    for (double &v : z) v = stream.normal();
+    std::generate(z.begin(), z.end(), [&] { return stream.normal(); });
     return z;
 }
 
 double mean_of(const std::vector<double> &z) {
-    double s = 0;
-    for (double v : z) s += v;
-    return s / static_cast<double>(z.size());
+    return std::accumulate(z.begin(), z.end(), 0.0) / static_cast<double>(z.size());
 }
 
 double moment(const std::vector<double> &z, int power) {
@@ -240,7 +239,7 @@ TEST_CASE("a run's substream is the same whatever order or shard the runs are dr
     auto draw_run = [&](int run) {
         NormalStream s(substream_seed(campaign, static_cast<std::uint64_t>(run), 1));
         std::vector<double> v(draws);
-        for (double &d : v) d = s.normal();
+        std::generate(v.begin(), v.end(), [&] { return s.normal(); });
         return v;
     };
     std::vector<std::vector<double>> forward(runs);

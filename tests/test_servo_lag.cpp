@@ -49,6 +49,7 @@ TEST_CASE("the sampled lag gives the plant the mean of the step response over ea
     REQUIRE(lag.configure(tau, T, VecU::Zero()));
     for (int k = 0; k < 50; ++k) {
         const double start = std::exp(-k * T / tau), end = std::exp(-(k + 1) * T / tau);
+        // cppcheck-suppress redundantAssignment ; cppcheck 2.10 reads the call as a variable assigned twice
         const VecU mean = lag.filter(VecU::Constant(1.0));
         CHECK(mean(0) == doctest::Approx(1.0 - tau / T * (start - end)).epsilon(1e-14));
         CHECK(lag.position()(0) == doctest::Approx(1.0 - end).epsilon(1e-14));

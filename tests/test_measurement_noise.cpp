@@ -13,15 +13,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <limits>
+#include <numeric>
 #include <random>
 #include <vector>
 
 #include "sim/plant/measurement_noise.hpp"
 #include "support/paper_fixture.hpp"
+#include "support/same_bits.hpp"
 
 using namespace dpc::sim;
+using dpc::test::same_bits;
 using dpc::test::VecX;
 
 namespace {
@@ -32,14 +34,12 @@ constexpr double kSigmas = 5.0;
 std::vector<double> normals(std::uint64_t seed, int n) {
     NormalStream stream(seed);
     std::vector<double> z(static_cast<size_t>(n));
-    for (double &v : z) v = stream.normal();
+    std::generate(z.begin(), z.end(), [&] { return stream.normal(); });
     return z;
 }
 
 double mean_of(const std::vector<double> &z) {
-    double s = 0;
-    for (double v : z) s += v;
-    return s / static_cast<double>(z.size());
+    return std::accumulate(z.begin(), z.end(), 0.0) / static_cast<double>(z.size());
 }
 
 double moment(const std::vector<double> &z, int power) {
@@ -73,8 +73,6 @@ std::vector<double> squares(const std::vector<double> &z) {
     for (size_t i = 0; i < z.size(); ++i) s[i] = z[i] * z[i];
     return s;
 }
-
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 }  // namespace
 
@@ -111,7 +109,7 @@ TEST_CASE("the polar method's deviates equal a recomputation from the raw engine
     NormalStream stream(20240601);
     auto uniform = [&] { return static_cast<double>(engine() >> 11) / 9007199254740992.0; };
     for (int pair = 0; pair < 1000; ++pair) {
-        double v1, v2, s;
+        double v1 = 0, v2 = 0, s = 0;
         do {
             v1 = 2 * uniform() - 1;
             v2 = 2 * uniform() - 1;
@@ -222,8 +220,8 @@ TEST_CASE("the same seed gives the same measurements bit for bit; another seed o
     int differing = 0;
     for (int k = 0; k < 10000; ++k) {
         const VecX ma = a.measure(x), mb = b.measure(x), mc = c.measure(x);
-        REQUIRE(std::memcmp(ma.data(), mb.data(), sizeof(VecX)) == 0);
-        differing += ma != mc;
+        REQUIRE(same_bits(ma, mb));
+        if (ma != mc) ++differing;
     }
     CHECK(differing == 10000);
     MeasurementNoise<float> f1, f2;  // float measurements too
@@ -231,7 +229,7 @@ TEST_CASE("the same seed gives the same measurements bit for bit; another seed o
     REQUIRE(f2.configure(1e-3, 1e-2, 5));
     for (int k = 0; k < 1000; ++k) {
         const Eigen::Matrix<float, 6, 1> m1 = f1.measure(x.cast<float>()), m2 = f2.measure(x.cast<float>());
-        REQUIRE(std::memcmp(m1.data(), m2.data(), sizeof m1) == 0);
+        REQUIRE(same_bits(m1, m2));
     }
 }
 
@@ -241,7 +239,7 @@ TEST_CASE("a run's substream is the same whatever order or shard the runs are dr
     auto draw_run = [&](int run) {
         NormalStream s(substream_seed(campaign, static_cast<std::uint64_t>(run), 1));
         std::vector<double> v(draws);
-        for (double &d : v) d = s.normal();
+        std::generate(v.begin(), v.end(), [&] { return s.normal(); });
         return v;
     };
     std::vector<std::vector<double>> forward(runs);

@@ -6,12 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <vector>
 
 #include "sim/plant/fractional_delay_line.hpp"
 #include "sim/plant/rk4_plant.hpp"
 #include "support/paper_fixture.hpp"
+#include "support/same_bits.hpp"
 
 using namespace dpc;
 using namespace dpc::sim;
@@ -90,7 +90,7 @@ TEST_CASE("with a whole delay and no servo lag the linear RK4 plant is plain RK4
             x += (dt / 6) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
         }
         plant.advance(u, disturbance);
-        REQUIRE(std::memcmp(x.data(), plant.state().data(), sizeof(VecX)) == 0);
+        REQUIRE(dpc::test::same_bits(x, plant.state()));
     }
 }
 

@@ -5,12 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 
 #include "sim/plant/discrete_plant.hpp"
 #include "sim/plant/servo_lag.hpp"
 #include "support/paper_fixture.hpp"
+#include "support/same_bits.hpp"
 
 using namespace dpc;
 using namespace dpc::sim;
@@ -19,11 +19,7 @@ using dpc::test::MatXX;
 using dpc::test::VecU;
 using dpc::test::VecX;
 
-namespace {
-
-bool same_bits(const VecU &a, const VecU &b) { return std::memcmp(a.data(), b.data(), sizeof(VecU)) == 0; }
-
-}  // namespace
+using dpc::test::same_bits;
 
 TEST_CASE("the continuous lag settled over uneven intervals follows 1 - exp(-t/tau)") {
     const double tau = 0.05;
@@ -52,6 +48,7 @@ TEST_CASE("the sampled lag gives the plant the mean of the step response over ea
     REQUIRE(lag.configure(tau, T, VecU::Zero()));
     for (int k = 0; k < 50; ++k) {
         const double start = std::exp(-k * T / tau), end = std::exp(-(k + 1) * T / tau);
+        // cppcheck-suppress redundantAssignment ; cppcheck 2.10 reads the call as a variable assigned twice
         const VecU mean = lag.filter(VecU::Constant(1.0));
         CHECK(mean(0) == doctest::Approx(1.0 - tau / T * (start - end)).epsilon(1e-14));
         CHECK(lag.position()(0) == doctest::Approx(1.0 - end).epsilon(1e-14));
@@ -100,8 +97,7 @@ TEST_CASE("tau = 0 passes every command through bit for bit") {
     SampledServoLag<float> sampled_f;
     REQUIRE(sampled_f.configure(0.0f, 0.01f, Eigen::Vector3f::Zero()));
     const Eigen::Vector3f uf(-0.0f, std::numeric_limits<float>::denorm_min(), 3.25f);
-    const Eigen::Vector3f out = sampled_f.filter(uf);
-    CHECK(std::memcmp(out.data(), uf.data(), sizeof uf) == 0);
+    CHECK(same_bits(sampled_f.filter(uf), uf));
 }
 
 TEST_CASE("the lag refuses a negative, NaN or infinite time constant and a bad sample period") {

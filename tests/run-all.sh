@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# The project's whole test suite: host Release build (-Werror) with every test, the same
-# under ASan/UBSan, and the Cortex-M7 and Cortex-M4 cross builds with their emulated
-# tests under QEMU; then a short run of the benchmark suite, so that it cannot rot.
-# Usage: tests/run-all.sh [preset ...]  (default: all four presets and the short benchmark)
+# The project's whole test suite: host Release build (-Werror) with every test and the API
+# reference, the same under ASan/UBSan, and the Cortex-M7 and Cortex-M4 cross builds with
+# their emulated tests under QEMU; then coverage of core/, 60 s of fuzzing, the static
+# analysis, and short runs of the robustness study and the benchmark suite, so that none of
+# them can rot.
+# Usage: tests/run-all.sh [preset ...]  (default: all four presets and everything after them)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -21,6 +23,14 @@ for preset in "${presets[@]}"; do
   fi
 done
 if [ $# -eq 0 ]; then
+  echo "=== coverage of core/ (>= 95 % lines, >= 90 % branches) ==="
+  tests/coverage.sh
+  echo "=== fuzzing the C API, 60 s (ASan + UBSan) ==="
+  tests/fuzz/run_fuzz.sh 60
+  echo "=== static analysis: clang-tidy and cppcheck over core/, hal/, firmware/ ==="
+  tests/static_analysis.sh || { rc=$?; [ "$rc" -eq 1 ] || exit "$rc"; echo "static analysis: findings above (not gating until fixed)"; }
+  echo "=== robustness study, short run (out/robustness-quick/) ==="
+  /usr/bin/python3 sim_host/robustness/robustness_study.py build out/robustness-quick --quick
   echo "=== benchmarks, short run (figures into out/bench/) ==="
   sim_host/bench/run_bench.sh --quick > /dev/null
   grep -A12 "^## Targets" out/bench/bench.md

@@ -13,6 +13,7 @@ add_executable(dpc_tests
   test_sim.cpp
   test_scenario.cpp
   test_reference_model.cpp
+  test_correction_filter.cpp
   c_api_from_c.c)
 target_include_directories(dpc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dpc_tests PRIVATE dpc::dpc dpc::core dpc_simlib doctest::doctest)

@@ -72,14 +72,14 @@ dpc_status_t init_with(void (*edit)(dpc_config_t &)) {
 
 TEST_CASE("every status has its own sentence and unknown codes are named as such") {
     std::set<std::string> sentences;
-    for (int code = 0; code >= -19; --code) {
+    for (int code = 0; code >= -20; --code) {
         const char *s = status_str_from_int(code);
         REQUIRE(s != nullptr);
         CHECK(std::string(s) != "unknown status code");
         sentences.insert(s);
     }
-    CHECK(sentences.size() == 20);
-    CHECK(std::string(status_str_from_int(-20)) == "unknown status code");
+    CHECK(sentences.size() == 21);
+    CHECK(std::string(status_str_from_int(-21)) == "unknown status code");
     CHECK(std::string(status_str_from_int(5)) == "unknown status code");
     CHECK(std::string(status_str_from_int(-100000)) == "unknown status code");
     CHECK(std::string(dpc_mode_str(DPC_MODE_DOB_HOLD)) == "dob-hold");
@@ -109,6 +109,7 @@ TEST_CASE("dpc_config_paper is MODEL.md section 5") {
         CHECK(std::isinf(c.u_max[i]));
         CHECK(c.u_max[i] > 0);
     }
+    CHECK(c.filter_pole == 0.0f);  // the paper's raw correction
     dpc_config_paper(nullptr);  // no effect, no crash
 }
 
@@ -135,6 +136,14 @@ TEST_CASE("dpc_init rejects each invalid configuration with its own status") {
     CHECK(init_with([](dpc_config_t &c) { c.omega0 = -0.35f; }) == DPC_ERR_OMEGA0);
     CHECK(init_with([](dpc_config_t &c) { c.omega0 = INFINITY; }) == DPC_ERR_OMEGA0);
     CHECK(init_with([](dpc_config_t &c) { c.omega0 = 200.0f; }) == DPC_ERR_OMEGA0);  // omega0 T = 2
+    CHECK(init_with([](dpc_config_t &c) { c.filter_pole = 0.98f; }) == DPC_OK);
+    CHECK(init_with([](dpc_config_t &c) { c.filter_pole = 1.0f; }) == DPC_ERR_FILTER_POLE);  // an integrator
+    CHECK(init_with([](dpc_config_t &c) { c.filter_pole = -0.1f; }) == DPC_ERR_FILTER_POLE);
+    CHECK(init_with([](dpc_config_t &c) { c.filter_pole = NAN; }) == DPC_ERR_FILTER_POLE);
+    CHECK(init_with([](dpc_config_t &c) { c.filter_pole = INFINITY; }) == DPC_ERR_FILTER_POLE);
+    CHECK(init_with([](dpc_config_t &c) { c.filter_pole = 0.5f; c.mode = DPC_MODE_CLASSIC; }) == DPC_OK);
+    CHECK(init_with([](dpc_config_t &c) { c.filter_pole = 2.0f; c.mode = DPC_MODE_CLASSIC; }) == DPC_ERR_FILTER_POLE);
+    CHECK(std::string(dpc_status_str(DPC_ERR_FILTER_POLE)).find("filter pole") != std::string::npos);
     CHECK(init_with([](dpc_config_t &c) { c.A[7] = NAN; }) == DPC_ERR_NONFINITE_CONFIG);
     CHECK(init_with([](dpc_config_t &c) { c.B[17] = INFINITY; }) == DPC_ERR_NONFINITE_CONFIG);
     CHECK(init_with([](dpc_config_t &c) { c.K[0] = NAN; }) == DPC_ERR_NONFINITE_CONFIG);
@@ -228,26 +237,32 @@ TEST_CASE("a step rejected for its inputs changes no byte and returns the docume
 TEST_CASE("a step rejected for overflow leaves the controller on exactly its old course") {
     // The overflow is found after the arithmetic, whose scratch (the predictor's spare
     // state buffer) has been written; the state proper is untouched. Property: from then
-    // on the controller commands, bit for bit, what a copy taken before the step does.
-    auto ctl = running();
-    dpc_t twin = *ctl;
-    const float huge[6] = {FLT_MAX, FLT_MAX, FLT_MAX, FLT_MAX, FLT_MAX, FLT_MAX};
-    float u[3] = {7, 7, 7};
-    CHECK(dpc_step(ctl.get(), huge, kRef, nullptr, u) == DPC_ERR_STEP_OVERFLOW);
-    CHECK(u[0] == 0.0f);
-    CHECK(u[2] == doctest::Approx(-4.76310).epsilon(1e-6));  // the trim hold -M_d
-    for (int k = 0; k < 50; ++k) {
-        float x[6];
-        for (int i = 0; i < 6; ++i) x[i] = kX[i] * static_cast<float>(1 + (k + i) % 5);
-        float a[3], b[3];
-        REQUIRE(dpc_step(ctl.get(), x, kRef, nullptr, a) == DPC_OK);
-        REQUIRE(dpc_step(&twin, x, kRef, nullptr, b) == DPC_OK);
-        REQUIRE(std::memcmp(a, b, sizeof a) == 0);
+    // on the controller commands, bit for bit, what a copy taken before the step does;
+    // with the robustness filter on, its state is part of that course.
+    for (const float pole : {0.0f, 0.9f}) {
+        CAPTURE(pole);
+        dpc_config_t cfg = paper();
+        cfg.filter_pole = pole;
+        auto ctl = running(cfg);
+        dpc_t twin = *ctl;
+        const float huge[6] = {FLT_MAX, FLT_MAX, FLT_MAX, FLT_MAX, FLT_MAX, FLT_MAX};
+        float u[3] = {7, 7, 7};
+        CHECK(dpc_step(ctl.get(), huge, kRef, nullptr, u) == DPC_ERR_STEP_OVERFLOW);
+        CHECK(u[0] == 0.0f);
+        CHECK(u[2] == doctest::Approx(-4.76310).epsilon(1e-6));  // the trim hold -M_d
+        for (int k = 0; k < 50; ++k) {
+            float x[6];
+            for (int i = 0; i < 6; ++i) x[i] = kX[i] * static_cast<float>(1 + (k + i) % 5);
+            float a[3], b[3];
+            REQUIRE(dpc_step(ctl.get(), x, kRef, nullptr, a) == DPC_OK);
+            REQUIRE(dpc_step(&twin, x, kRef, nullptr, b) == DPC_OK);
+            REQUIRE(std::memcmp(a, b, sizeof a) == 0);
+        }
+        dpc_telemetry_t ta, tb;
+        REQUIRE(dpc_telemetry(ctl.get(), &ta) == DPC_OK);
+        REQUIRE(dpc_telemetry(&twin, &tb) == DPC_OK);
+        CHECK(std::memcmp(&ta, &tb, sizeof ta) == 0);
     }
-    dpc_telemetry_t ta, tb;
-    REQUIRE(dpc_telemetry(ctl.get(), &ta) == DPC_OK);
-    REQUIRE(dpc_telemetry(&twin, &tb) == DPC_OK);
-    CHECK(std::memcmp(&ta, &tb, sizeof ta) == 0);
 }
 
 TEST_CASE("saturation does not hide an overflow of the law: the step is rejected") {

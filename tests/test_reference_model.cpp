@@ -2,8 +2,9 @@
 // from the equations, literally: full histories instead of rings, A_p and B_p as matrices,
 // A^i by repeated multiplication, a_j and C_p from factorials. Closed loop on the discrete
 // plant, every mode, delays 1..64, every valid predictor order, Euler and ZOH models,
-// feedforward, saturation and a reset in mid-run. u, dhat, Dhat, chi and xp must agree
-// at every sample.
+// feedforward, saturation, a reset in mid-run and the robustness filter on the correction
+// (our extension: e_f(k) = p e_f(k-1) + (1 - p) e(k), e_f = 0 before k = h). u, dhat, Dhat,
+// chi and xp must agree at every sample.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -50,6 +51,7 @@ public:
         Dhat_.clear();
         xp_.clear();
         xihat_.assign(3, Eigen::VectorXd::Zero(p_.predictor_order + 1));
+        e_f_.setZero();
     }
 
     Outputs step(const VecX &x, const VecX &x_ref, const VecU *u_ff) {
@@ -81,13 +83,16 @@ public:
             A_i = A_i * p_.A;
         }
         o.xp = A_i * x + sum;
-        // 3d: chi
-        if (m == Mode::None)
+        // 3d: chi, with the correction e(k) = x(k) - xp(k-h) through the robustness filter.
+        if (m == Mode::None) {
             o.chi = x;
-        else if ((m == Mode::Proposed || m == Mode::Corrected) && k >= h)
-            o.chi = o.xp + x - xp_[static_cast<size_t>(k - h)];
-        else
+        } else if (m == Mode::Proposed || m == Mode::Corrected) {
+            const VecX e = k >= h ? VecX(x - xp_[static_cast<size_t>(k - h)]) : VecX::Zero();
+            e_f_ = p_.filter_pole * e_f_ + (1 - p_.filter_pole) * e;
+            o.chi = o.xp + e_f_;
+        } else {
             o.chi = o.xp;
+        }
         // 3e: the law, saturation; 3f: the applied u enters every history.
         VecU u = -p_.K * (o.chi - x_ref) - o.Dhat - p_.trim_input;
         if (u_ff != nullptr) u += *u_ff;
@@ -105,6 +110,7 @@ private:
     Eigen::VectorXd Bp_;
     Eigen::RowVectorXd Cp_;
     std::vector<Eigen::VectorXd> xihat_;
+    VecX e_f_;
     VecU z_;
     std::vector<VecU> u_, Dhat_;
     std::vector<VecX> xp_;
@@ -115,6 +121,7 @@ struct Case {
     int h, r;
     Discretization discretization = Discretization::Euler;
     bool feedforward = false, saturate = false, reset_midway = false;
+    double filter_pole = 0;
 };
 
 double rel(double a, double b) { return std::fabs(a - b) / (1 + std::fabs(b)); }
@@ -133,6 +140,7 @@ void run_case(const Case &c) {
     p.mode = c.mode;
     p.delay_steps = c.h;
     p.predictor_order = c.r;
+    p.filter_pole = c.filter_pole;
     if (c.saturate) {
         p.u_min = VecU(-0.003, -0.002, -4.8);
         p.u_max = VecU(0.003, 0.004, -4.74);
@@ -196,5 +204,17 @@ TEST_CASE("the literal agreement holds with ZOH, feedforward, binding saturation
         run_case({m, 30, 2, Discretization::Euler, true});
         run_case({m, 30, 2, Discretization::Euler, false, true});
         run_case({m, 7, 3, Discretization::Euler, false, false, true});
+    }
+}
+
+TEST_CASE("the literal agreement holds with the robustness filter on the correction") {
+    for (Mode m : {Mode::Proposed, Mode::DobHold, Mode::Corrected, Mode::Classic, Mode::None}) {
+        for (double pole : {0.5, 0.98}) {
+            const std::string label = std::string(mode_name(m)) + " p=" + std::to_string(pole);
+            CAPTURE(label);
+            run_case({m, 30, 2, Discretization::Euler, false, false, false, pole});
+            run_case({m, 7, 3, Discretization::ZeroOrderHold, true, true, true, pole});
+            run_case({m, 2, 0, Discretization::Euler, false, false, false, pole});
+        }
     }
 }

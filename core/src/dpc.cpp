@@ -38,6 +38,7 @@ static_assert(static_cast<int>(dpc::Status::StepOverflow) == DPC_ERR_STEP_OVERFL
 static_assert(static_cast<int>(dpc::Status::NullPointer) == DPC_ERR_NULL_POINTER, "status tables disagree");
 static_assert(static_cast<int>(dpc::Status::PrecomputeOverflow) == DPC_ERR_PRECOMPUTE_OVERFLOW, "status tables disagree");
 static_assert(static_cast<int>(dpc::Status::MisalignedStorage) == DPC_ERR_MISALIGNED, "status tables disagree");
+static_assert(static_cast<int>(dpc::Status::BadFilterPole) == DPC_ERR_FILTER_POLE, "status tables disagree");
 static_assert(static_cast<int>(dpc::Mode::None) == DPC_MODE_NONE, "mode tables disagree");
 
 static_assert(alignof(Storage) <= DPC_STORAGE_ALIGNMENT, "the alignment check is weaker than the controller needs");
@@ -97,6 +98,7 @@ Ctl::Params params_from(const dpc_config_t &cfg) {
     p.mode = static_cast<dpc::Mode>(raw_enum_value(cfg.mode));
     p.u_min = Eigen::Map<const D::VecU>(cfg.u_min);
     p.u_max = Eigen::Map<const D::VecU>(cfg.u_max);
+    p.filter_pole = cfg.filter_pole;
     return p;
 }
 
@@ -171,6 +173,7 @@ void dpc_config_paper(dpc_config_t *cfg) {
     c.mode = static_cast<dpc_mode_t>(static_cast<int>(p.mode));
     store_row_major(p.u_min, c.u_min);
     store_row_major(p.u_max, c.u_max);
+    c.filter_pole = p.filter_pole;
     *cfg = c;
 }
 

@@ -2,7 +2,7 @@
 // that a rejected configuration leaves an existing controller as it was. Init-time only.
 //
 // Checks run in this order and the first failure is returned:
-//   T, delay range, mode, predictor order, omega0, finiteness of A B K L M_d, input limits,
+//   T, delay range, mode, predictor order, omega0, filter pole, finiteness of A B K L M_d, input limits,
 //   A - B K Schur, I - L B Schur, finiteness of A^h, every A^i B, their sum, L (A - I),
 //   L B and the predictor's coefficients.
 #pragma once
@@ -76,6 +76,8 @@ Status check_params(const ControllerParams<Scalar, NX, NU> &p) {
     if (p.mode == Mode::Proposed && p.predictor_order > p.delay_steps - 2) return Status::OrderOutOfRange;
     const Scalar w0 = p.omega0_rad_s;
     if (!std::isfinite(w0) || !(w0 > 0) || !(w0 * T < Scalar(2))) return Status::BadOmega0;
+    const Scalar pole = p.filter_pole;  // the filter's own pole: stable and not an integrator
+    if (!std::isfinite(pole) || !(pole >= Scalar(0)) || !(pole < Scalar(1))) return Status::BadFilterPole;
     if (!all_finite(p.A) || !all_finite(p.B) || !all_finite(p.K) || !all_finite(p.L) || !all_finite(p.trim_input))
         return Status::NonFiniteConfig;
     if (!input_limits_valid<Scalar, NU>(p.u_min, p.u_max)) return Status::BadInputLimits;

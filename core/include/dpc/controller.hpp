@@ -5,6 +5,7 @@
 //   Dhat(k)  predicted disturbance dhat(k+h|k)                      (3b, eqs. 8-22)
 //   xp(k)    delay-horizon prediction of x(k+h)                     (3c, eq. 5)
 //   chi(k)   xp(k) corrected by the error of xp(k-h) on x(k)        (3d, eq. 29)
+//            through the robustness filter e_f (our extension; p = 0 is the paper)
 //   u(k)   = -K (chi(k) - x_d(k+h)) - Dhat(k) - M_d [+ u_ff], saturated   (3e, eq. 34)
 //   histories of u + M_d, w = u + M_d + Dhat and xp                 (3f)
 //
@@ -63,6 +64,8 @@ public:
         c.trim = p.trim_input;
         c.u_min = p.u_min;
         c.u_max = p.u_max;
+        c.filter_pole = p.filter_pole;
+        c.filter_gain = Scalar(1) - p.filter_pole;
         c.observer.configure(p.A, p.B, p.L);
         c.predictor.configure(p.sample_period_s, p.delay_steps, p.predictor_order, p.omega0_rad_s);
         c.horizon.configure(p.A, p.B, p.delay_steps);
@@ -80,6 +83,7 @@ public:
         s.net_input.fill(VecU::Zero());
         s.horizon_input.fill(VecU::Zero());
         s.predictions.fill(VecX::Zero());
+        s.filtered_error.setZero();
         s.last = Recorded{VecU::Zero(), VecU::Zero(), VecX::Zero(), VecU::Zero(), 0};
     }
 
@@ -140,16 +144,25 @@ public:
             for (int r = 0; r < NX; ++r) xp(r) += held[r];
         }
 
-        // (3d) chi(k) = xp(k) + (x(k) - xp(k-h)) once xp(k-h) exists. The "exists" test is
-        // a 0/1 weight rather than a branch, so steps before and after k = h cost the same.
-        VecX chi;
+        // (3d) chi(k) = xp(k) + e_f(k). The prediction error e(k) = x(k) - xp(k-h) counts once
+        // xp(k-h) exists; the "exists" test is a 0/1 weight rather than a branch, so steps
+        // before and after k = h cost the same. The robustness filter
+        // e_f(k) = p e_f(k-1) + (1 - p) e(k) starts from e_f = 0; with p = 0 (the paper) e_f is
+        // e itself, taken as it is, so that the result keeps today's bits, signed zeros included.
+        VecX chi, filtered_error;
+        const bool corrects = uses_prediction_correction(c.mode);
         if (c.mode == Mode::None) {
             chi = x;
-        } else if (uses_prediction_correction(c.mode)) {
+        } else if (corrects) {
             const Scalar have_past_prediction = s.last.steps >= static_cast<std::uint32_t>(h) ? Scalar(1) : Scalar(0);
             const VecX &past_prediction = s.predictions.newest(h - 1);
+            const bool filtered = c.filter_pole > Scalar(0);  // configuration, not data
             DPC_UNROLL
-            for (int r = 0; r < NX; ++r) chi(r) = xp(r) + have_past_prediction * (x(r) - past_prediction(r));
+            for (int r = 0; r < NX; ++r) {
+                const Scalar error = have_past_prediction * (x(r) - past_prediction(r));
+                filtered_error(r) = filtered ? c.filter_pole * s.filtered_error(r) + c.filter_gain * error : error;
+                chi(r) = xp(r) + filtered_error(r);
+            }
         } else {
             chi = xp;
         }
@@ -180,6 +193,7 @@ public:
         w.net_input.push(net_input);
         w.horizon_input.push(horizon_input);
         w.predictions.push(xp);
+        if (corrects) w.filtered_error = filtered_error;
         Recorded &t = w.last;
         t.dhat = dhat;
         t.dpred = Dhat;
@@ -218,6 +232,7 @@ private:
         MatUX K;
         VecU trim;
         VecU u_min, u_max;
+        Scalar filter_pole, filter_gain;  ///< p and 1 - p of the robustness filter
         Observer observer;
         Predictor predictor;
         Horizon horizon;
@@ -236,6 +251,7 @@ private:
         RingBuffer<VecU, Capacity> net_input;      ///< u(j) + M_d, j = k-1, k-2, ...
         RingBuffer<VecU, Capacity> horizon_input;  ///< w(j) = u(j) + M_d + Dhat(j) (Dhat only in proposed)
         RingBuffer<VecX, Capacity> predictions;    ///< xp(j)
+        VecX filtered_error;                       ///< e_f(k-1), the robustness filter's state
         Recorded last;
     };
 

@@ -25,6 +25,10 @@ struct ControllerParams {
     Mode mode;
     typename D::VecU u_min;                ///< [input units] lower limits, -Inf for none
     typename D::VecU u_max;                ///< [input units] upper limits, +Inf for none
+    /// [-] pole p of the robustness filter on the eq. (29) correction, 0 <= p < 1:
+    /// e_f(k) = p e_f(k-1) + (1 - p) (x(k) - xp(k-h)), chi = xp + e_f. 0 is the paper's raw
+    /// correction. Our extension (the filtered Smith predictor), not the paper's.
+    Scalar filter_pole = Scalar(0);
 };
 
 /// Limits that never bind.

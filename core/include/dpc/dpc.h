@@ -71,8 +71,9 @@ typedef enum {
     DPC_ERR_STEP_OVERFLOW = -18,         /**< dpc_step: finite inputs but the arithmetic overflowed (the
                                               command before saturation, or a value the step
                                               stores: prediction, observer or predictor state) */
-    DPC_ERR_MISALIGNED = -19             /**< self is not DPC_STORAGE_ALIGNMENT-aligned: a cast buffer, not a
+    DPC_ERR_MISALIGNED = -19,            /**< self is not DPC_STORAGE_ALIGNMENT-aligned: a cast buffer, not a
                                               dpc_t object; nothing is read or written through it */
+    DPC_ERR_FILTER_POLE = -20            /**< filter_pole not finite, < 0 or >= 1 */
 } dpc_status_t;
 
 /** A fixed sentence for every status; "unknown status code" for other values. Never NULL. */
@@ -95,11 +96,16 @@ typedef struct {
     dpc_mode_t mode;
     float u_min[3]; /**< [input units] lower limits on u (trim included); -INFINITY for none */
     float u_max[3]; /**< [input units] upper limits on u; +INFINITY for none */
+    float filter_pole; /**< [-] pole p of the robustness filter on the prediction correction (our
+                            extension, not the paper's), 0 <= p < 1: chi = xp + e_f with
+                            e_f(k) = p e_f(k-1) + (1 - p) (x(k) - xp(k-h)) in PROPOSED and
+                            CORRECTED. 0: the paper's unfiltered correction */
 } dpc_config_t;
 
 /** The paper's Sec. IV configuration (MODEL.md section 5): T = 0.01 s, h = 30, Euler model
  *  of the paper's helicopter with m = 10 kg and C_mr = 3.8 N m as a known trim, Table II's
- *  K and L, r = 2, omega0 = 0.35 rad/s, PROPOSED mode, no saturation. NULL: no effect. */
+ *  K and L, r = 2, omega0 = 0.35 rad/s, PROPOSED mode, no saturation, no robustness filter
+ *  (filter_pole = 0). NULL: no effect. */
 void dpc_config_paper(dpc_config_t *cfg);
 
 /** Helicopter parameters (Table I of the paper plus mass and counter torque). */
@@ -169,7 +175,7 @@ size_t dpc_storage_size(void);
  *  On any error the storage is left exactly as it was: a controller that was running keeps
  *  its previous configuration and state; fresh storage stays uninitialized.
  *  Errors, the first that applies in this order: DPC_ERR_NULL_POINTER, _MISALIGNED, _SAMPLE_PERIOD,
- *  _DELAY_RANGE, _MODE, _ORDER_RANGE, _OMEGA0, _NONFINITE_CONFIG, _INPUT_LIMITS,
+ *  _DELAY_RANGE, _MODE, _ORDER_RANGE, _OMEGA0, _FILTER_POLE, _NONFINITE_CONFIG, _INPUT_LIMITS,
  *  _CLOSED_LOOP_UNSTABLE, _OBSERVER_UNSTABLE, _PRECOMPUTE_OVERFLOW (A^h, any A^i B, their
  *  sum, the predictor coefficients, or the observer's L(A - I) and L B overflow float). */
 dpc_status_t dpc_init(dpc_t *self, const dpc_config_t *cfg);

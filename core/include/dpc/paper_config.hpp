@@ -37,7 +37,8 @@ typename HeliDims<Scalar>::MatUX paper_observer_gain() {
     return L;
 }
 
-/// Controller parameters of Sec. IV for the helicopter `heli` (proposed mode, no limits).
+/// Controller parameters of Sec. IV for the helicopter `heli` (proposed mode, no limits,
+/// no robustness filter).
 /// Returns the model's status (BadModelParams etc.); `out` is complete only on Ok.
 template <typename Scalar>
 Status paper_controller_params(const HeliParams<Scalar> &heli, Discretization method,
@@ -59,6 +60,7 @@ Status paper_controller_params(const HeliParams<Scalar> &heli, Discretization me
     out.mode = Mode::Proposed;
     out.u_min = no_input_limit<Scalar, 3>(false);
     out.u_max = no_input_limit<Scalar, 3>(true);
+    out.filter_pole = Scalar(0);  // the paper's raw correction
     return Status::Ok;
 }
 

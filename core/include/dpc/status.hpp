@@ -25,6 +25,7 @@ enum class Status : int {
     NonFiniteFeedforward = -17,   ///< u_ff holds a NaN or Inf
     StepOverflow = -18,           ///< finite inputs, but the step's arithmetic overflowed
     MisalignedStorage = -19,      ///< C API: the dpc_t pointer is not 16-byte aligned
+    BadFilterPole = -20,          ///< robustness filter pole not finite or outside 0 <= p < 1
 };
 
 constexpr bool ok(Status s) { return s == Status::Ok; }
@@ -52,6 +53,7 @@ constexpr const char *status_string(Status s) {
         case Status::NonFiniteFeedforward: return "feedforward u_ff holds a NaN or Inf; step rejected";
         case Status::StepOverflow: return "step arithmetic overflowed; step rejected";
         case Status::MisalignedStorage: return "controller storage is not 16-byte aligned (a cast buffer, not a dpc_t object)";
+        case Status::BadFilterPole: return "robustness filter pole p must be finite with 0 <= p < 1";
     }
     return "unknown status code";
 }

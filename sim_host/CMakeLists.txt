@@ -31,3 +31,6 @@ add_executable(dpc_bench bench/dpc_bench.cpp)
 target_link_libraries(dpc_bench PRIVATE dpc_simlib)
 target_include_directories(dpc_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bench)
 dpc_set_warnings(dpc_bench)
+
+# The design engine: gains, exact margins, robust search (sim_host/design/).
+add_subdirectory(design)

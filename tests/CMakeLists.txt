@@ -40,3 +40,12 @@ add_test(NAME storage_formula_extremes
                  "-DCASES=1:0|1:16|3:7|64:4|65535:16"
                  -P "${CMAKE_CURRENT_SOURCE_DIR}/storage/check_storage_formula.cmake")
 set_tests_properties(storage_formula_extremes PROPERTIES TIMEOUT 600)
+
+# The design engine: gains, the closed-loop analysis against simulation, margins, search.
+add_executable(dpc_design_tests
+  test_main.cpp
+  test_design_closed_loop.cpp)
+target_include_directories(dpc_design_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dpc_design_tests PRIVATE dpc_designlib doctest::doctest)
+dpc_set_warnings(dpc_design_tests)
+add_test(NAME design COMMAND dpc_design_tests)

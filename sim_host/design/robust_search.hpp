@@ -1,0 +1,102 @@
+// The robust design search: the design choices that give the best tracking of the paper
+// scenario while the loop stays stable over required ranges of true delay, plant mass and
+// input gain (each varied alone, the others nominal).
+//
+// Choices (the search's coordinates): a factor on each row (axis) of the base K, the
+// eigenvalue mu_i of I - L B per axis (L rate-only, observer_design.hpp), omega0, the
+// predictor order r, and the robustness filter pole p. Scales, 1 - mu, 1 - p and omega0 are
+// searched in log coordinates.
+//
+// Score (minimized): the worst axis of the last-60 % RMS tracking error relative to the
+// reference design's (the paper's), without feedforward. Feasible: better than the
+// comparison design (`corrected` with the paper's gains) on every axis, with and without
+// feedforward, and rho < 1 at every required check point.
+//
+// Method, and why: the constraints are spectral radii, non-smooth and costly (tens of ms
+// each), the score is a 10 000-step simulation, cheap by comparison, and the landscape has
+// several basins (fast observer and weak filter, or slow observer and strong filter). So:
+//   1. a space-filling Latin-hypercube sample of the whole box (plus seeds), each design
+//      simulated and its delay margin scanned: a global map, which is also the trade-off
+//      figure's data;
+//   2. a compass (pattern) search from the best feasible design: poll +-step along each
+//      coordinate, move to the best feasible improvement, halve the step when none.
+//      Derivative-free and needing only a feasibility oracle, it suits non-smooth
+//      constraints. Stability is checked only for a candidate whose score would improve
+//      on the incumbent, fail-fast in the order the checks usually fail.
+// Both stages run their candidates on `threads` threads. The final design's margins are
+// then computed exactly (margins.hpp) by the caller.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "design_types.hpp"
+#include "margins.hpp"
+#include "tracking.hpp"
+
+namespace dpc::design {
+
+struct DesignChoice {
+    std::array<double, 3> k_scale{{1, 1, 1}};                  ///< [-] factor on each row of the base K
+    std::array<double, 3> observer_eigenvalue{{0.9, 0.9, 0.9}};  ///< mu_i of I - L B
+    double omega0_rad_s = 0.35;
+    int predictor_order = 2;
+    double filter_pole = 0;
+};
+
+/// The required margins, as offsets and values around nominal.
+struct Requirements {
+    double delay_lo = -2, delay_hi = 2;  ///< [samples] relative to h, fractional included
+    double mass_lo_kg = 8, mass_hi_kg = 15;
+    double gain_lo = 0.5, gain_hi = 2;
+};
+
+struct SearchSettings {
+    int latin_hypercube_samples = 160;
+    int compass_max_evaluations = 160;
+    double compass_initial_step = 0.2;  ///< fraction of each coordinate's range (order: +-1)
+    double compass_min_step = 0.0125;
+    double check_delay_step = 0.5;      ///< [samples] grid of the delay check within the requirement
+    double margin_scan_limit = 4;       ///< [samples] the figure's delay margin is scanned up to this
+    unsigned seed = 1;
+    int threads = 2;
+};
+
+struct Candidate {
+    DesignChoice choice;
+    Tracking plain, feedforward;
+    double score = 0;               ///< worst axis of plain RMS / the reference design's
+    bool beats_comparison = false;  ///< better than the comparison design on every axis, both runs
+    bool checked = false;           ///< the stability checks were run
+    bool meets_margins = false;     ///< rho < 1 at every check point
+    std::string failed_check;       ///< the first check point found unstable
+    double worst_rho = 0;           ///< largest rho over the check points evaluated
+    double delay_margin = 0;        ///< [samples] largest d on the check grid with [-d, d] stable (scanned)
+    std::string stage;              ///< "seed", "lhs" or "compass"
+};
+
+struct SearchResult {
+    Candidate best;                 ///< the feasible design of least score (stage "none" if none)
+    bool found = false;
+    std::vector<Candidate> visited;
+    Tracking reference_plain, reference_feedforward;    ///< the paper design (proposed)
+    Tracking comparison_plain, comparison_feedforward;  ///< corrected with the paper's gains
+    int spectral_radii = 0;
+    double seconds = 0;
+};
+
+/// The design a choice makes from `base` (its K rows scaled, L placed, predictor, filter;
+/// mode proposed). Empty string on success, else why the choice is not a valid design.
+std::string design_from_choice(const Design &base, const DesignChoice &choice, Design &out);
+
+/// Runs the search. `base` supplies the model, h, T and the K whose rows are scaled;
+/// `reference` (the paper design) and `comparison` (corrected mode) define the score and
+/// the tracking requirement.
+SearchResult robust_search(const Design &base, const Design &reference, const Design &comparison,
+                           const PlantFamily &family, const Requirements &required, const SearchSettings &settings);
+
+/// The visited designs as CSV (one header line), for the trade-off figure.
+std::string visited_csv(const SearchResult &result);
+
+}  // namespace dpc::design

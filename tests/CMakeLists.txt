@@ -44,7 +44,9 @@ set_tests_properties(storage_formula_extremes PROPERTIES TIMEOUT 600)
 # The design engine: gains, the closed-loop analysis against simulation, margins, search.
 add_executable(dpc_design_tests
   test_main.cpp
-  test_design_closed_loop.cpp)
+  test_design_closed_loop.cpp
+  test_design_gains.cpp
+  test_design_margins.cpp)
 target_include_directories(dpc_design_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dpc_design_tests PRIVATE dpc_designlib doctest::doctest)
 dpc_set_warnings(dpc_design_tests)

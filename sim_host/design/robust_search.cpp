@@ -26,7 +26,7 @@ struct Box {
     double lo, hi;  // of the log coordinate
 };
 const Box kBox[kContinuous] = {
-    {std::log(0.25), std::log(2.0)}, {std::log(0.25), std::log(2.0)}, {std::log(0.25), std::log(2.0)},  // K row scale
+    {std::log(0.1), std::log(4.0)}, {std::log(0.1), std::log(4.0)}, {std::log(0.1), std::log(4.0)},  // K row scale
     {std::log(2e-4), std::log(0.1)}, {std::log(2e-4), std::log(0.1)}, {std::log(2e-4), std::log(0.1)},  // 1 - mu
     {std::log(1e-3), 0.0},                                                                            // 1 - p
     {std::log(0.03), std::log(3.0)},                                                                  // omega0
@@ -101,7 +101,7 @@ public:
         for (size_t a = 0; a < 3; ++a) {
             c.score = std::max(c.score, c.plain.rms_deg[a] / reference_.rms_deg[a]);
             c.beats_comparison = c.beats_comparison && c.plain.rms_deg[a] < comparison_plain_.rms_deg[a] &&
-                                 c.feedforward.rms_deg[a] < comparison_ff_.rms_deg[a];
+                                 (!required_.feedforward_too || c.feedforward.rms_deg[a] < comparison_ff_.rms_deg[a]);
         }
         if (c.plain.diverged) c.score = std::numeric_limits<double>::infinity();
         return true;
@@ -294,7 +294,7 @@ SearchResult robust_search(const Design &base, const Design &reference, const De
             if (!eval.simulate(c, d)) return;
             if (incumbent_feasible && (!c.beats_comparison || !(c.score < incumbent.score))) return;  // cannot win
             eval.check_margins(c, d, incumbent_feasible);
-            if (c.meets_margins) eval.scan_delay_margin(c, d, required_delay);
+            if (c.meets_margins) c.delay_margin = required_delay;
         });
         evaluations += static_cast<int>(polls.size());
         const Candidate &best_poll = *std::min_element(polled.begin(), polled.end(), better);

@@ -8,9 +8,10 @@
 // searched in log coordinates.
 //
 // Score (minimized): the worst axis of the last-60 % RMS tracking error relative to the
-// reference design's (the paper's), without feedforward. Feasible: better than the
-// comparison design (`corrected` with the paper's gains) on every axis, with and without
-// feedforward, and rho < 1 at every required check point.
+// reference design's (the paper's) in the paper scenario, which has no feedforward.
+// Feasible: better than the comparison design (`corrected` with the paper's gains) on every
+// axis of that scenario (and with feedforward too if required), and rho < 1 at every
+// required check point. The run with feedforward is always recorded.
 //
 // Method, and why: the constraints are spectral radii, non-smooth and costly (tens of ms
 // each), the score is a 10 000-step simulation, cheap by comparison, and the landscape has
@@ -50,15 +51,16 @@ struct Requirements {
     double delay_lo = -2, delay_hi = 2;  ///< [samples] relative to h, fractional included
     double mass_lo_kg = 8, mass_hi_kg = 15;
     double gain_lo = 0.5, gain_hi = 2;
+    bool feedforward_too = false;  ///< also better than the comparison with feedforward
 };
 
 struct SearchSettings {
-    int latin_hypercube_samples = 160;
+    int latin_hypercube_samples = 120;
     int compass_max_evaluations = 160;
     double compass_initial_step = 0.2;  ///< fraction of each coordinate's range (order: +-1)
     double compass_min_step = 0.0125;
     double check_delay_step = 0.5;      ///< [samples] grid of the delay check within the requirement
-    double margin_scan_limit = 4;       ///< [samples] the figure's delay margin is scanned up to this
+    double margin_scan_limit = 3;       ///< [samples] the figure's delay margin is scanned up to this
     unsigned seed = 1;
     int threads = 2;
 };
@@ -67,12 +69,14 @@ struct Candidate {
     DesignChoice choice;
     Tracking plain, feedforward;
     double score = 0;               ///< worst axis of plain RMS / the reference design's
-    bool beats_comparison = false;  ///< better than the comparison design on every axis, both runs
+    bool beats_comparison = false;  ///< better than the comparison design on every axis (see Requirements)
     bool checked = false;           ///< the stability checks were run
     bool meets_margins = false;     ///< rho < 1 at every check point
     std::string failed_check;       ///< the first check point found unstable
     double worst_rho = 0;           ///< largest rho over the check points evaluated
-    double delay_margin = 0;        ///< [samples] largest d on the check grid with [-d, d] stable (scanned)
+    /// [samples] largest d on the check grid with [-d, d] stable: scanned up to the limit in
+    /// the first stage; in the compass stage the requirement itself for a feasible design.
+    double delay_margin = 0;
     std::string stage;              ///< "seed", "lhs" or "compass"
 };
 

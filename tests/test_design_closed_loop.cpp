@@ -11,8 +11,7 @@
 
 #include "closed_loop.hpp"
 #include "dpc/disturbance_predictor.hpp"
-#include "mismatched_plant.hpp"
-#include "support/paper_fixture.hpp"
+#include "support/design_fixture.hpp"
 
 using namespace dpc;
 using namespace dpc::test;
@@ -65,11 +64,7 @@ void check_case(const Case &c) {
     // reference until k0; reference 0 from k0 on, as the matrix assumes.
     ControllerD<64, 4> ctl;
     REQUIRE(ctl.init(p) == Status::Ok);
-    VecX x0;
-    for (int i = 0; i < 6; ++i) x0(i) = 0.05 * wobble(3, i);
-    design::MismatchedPlant sim(plant, p.trim_input, x0);
-    for (int j = 1; j <= static_cast<int>(c.delay_steps) + 1; ++j)
-        sim.set_past_input(j, VecU(-p.trim_input + 0.01 * VecU(wobble(j, 0), wobble(j, 1), wobble(j, 2))));
+    design::MismatchedPlant sim = plant_from_random_start(plant, p.trim_input, 3);
     const long k0 = 2 * (l.input_count + h) + 7, steps = k0 + 300;
     std::vector<Record> run;
     for (long k = 0; k < steps; ++k) {

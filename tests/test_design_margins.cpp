@@ -10,8 +10,7 @@
 #include <string>
 
 #include "margins.hpp"
-#include "mismatched_plant.hpp"
-#include "support/paper_fixture.hpp"
+#include "support/design_fixture.hpp"
 
 using namespace dpc;
 using namespace dpc::test;
@@ -30,11 +29,7 @@ const dd::Margins &paper_margins() {
 std::pair<double, double> envelopes(const ParamsD &p, const dd::TruePlant &plant, long steps) {
     ControllerD<64, 4> ctl;
     REQUIRE(ctl.init(p) == Status::Ok);
-    VecX x0;
-    for (int i = 0; i < 6; ++i) x0(i) = 0.05 * wobble(5, i);
-    dd::MismatchedPlant sim(plant, p.trim_input, x0);
-    for (int j = 1; j <= static_cast<int>(plant.delay_steps) + 1; ++j)
-        sim.set_past_input(j, VecU(-p.trim_input + 0.01 * VecU(wobble(j, 0), wobble(j, 1), wobble(j, 2))));
+    design::MismatchedPlant sim = plant_from_random_start(plant, p.trim_input, 5);
     double early = 0, late = 0;
     for (long k = 0; k < steps; ++k) {
         VecU u = VecU::Zero();

@@ -4,6 +4,8 @@
 //   dpc_design_bench margins       margins of the paper design (Table II, r = 2, omega0 = 0.35)
 //   dpc_design_bench timing        ms per spectral radius and per margin report
 //   dpc_design_bench robust CSV    the robust search; visited designs into CSV
+//   dpc_design_bench edges         rho just inside and outside each edge of the paper design
+//                                  (the points test_design_margins.cpp simulates)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -99,6 +101,34 @@ int run_timing() {
     return 0;
 }
 
+void print_edge(const char *what, const Design &d, const TruePlant &inside, double in, const TruePlant &outside,
+                double out) {
+    std::printf("  %-16s inside %9.4f rho %.6f   outside %9.4f rho %.6f\n", what, in,
+                closed_loop_spectral_radius(d, inside), out, closed_loop_spectral_radius(d, outside));
+}
+
+int run_edges() {
+    const Design paper = paper_design();
+    const Margins m = margins_all_modes(paper, PlantFamily{});
+    for (const ModeMargins &mm : m.modes) {
+        if (mm.delay_samples.empty) continue;
+        Design d = paper;
+        d.mode = mm.mode;
+        const double h = d.delay_steps;
+        std::printf("%s\n", mode_name(mm.mode));
+        const StableRange &w = mm.delay_samples, &f = mm.delay_fraction, &ms = mm.plant_mass_kg, &g = mm.input_gain;
+        if (!w.lo_at_limit) print_edge("delay whole lo", d, plant_with_delay(d, h + w.lo), w.lo, plant_with_delay(d, h + w.lo - 1), w.lo - 1);
+        if (!w.hi_at_limit) print_edge("delay whole hi", d, plant_with_delay(d, h + w.hi), w.hi, plant_with_delay(d, h + w.hi + 1), w.hi + 1);
+        if (!f.lo_at_limit) print_edge("delay fraction lo", d, plant_with_delay(d, h + f.lo + 0.01), f.lo + 0.01, plant_with_delay(d, h + f.lo - 0.02), f.lo - 0.02);
+        if (!f.hi_at_limit) print_edge("delay fraction hi", d, plant_with_delay(d, h + f.hi - 0.01), f.hi - 0.01, plant_with_delay(d, h + f.hi + 0.02), f.hi + 0.02);
+        if (!ms.lo_at_limit) print_edge("mass lo", d, plant_with_mass(d, PlantFamily{}, ms.lo + 0.05), ms.lo + 0.05, plant_with_mass(d, PlantFamily{}, ms.lo - 0.1), ms.lo - 0.1);
+        if (!ms.hi_at_limit) print_edge("mass hi", d, plant_with_mass(d, PlantFamily{}, ms.hi - 0.05), ms.hi - 0.05, plant_with_mass(d, PlantFamily{}, ms.hi + 0.1), ms.hi + 0.1);
+        if (!g.lo_at_limit) print_edge("gain lo", d, plant_with_gain(d, g.lo + 0.005), g.lo + 0.005, plant_with_gain(d, g.lo - 0.01), g.lo - 0.01);
+        if (!g.hi_at_limit) print_edge("gain hi", d, plant_with_gain(d, g.hi - 0.005), g.hi - 0.005, plant_with_gain(d, g.hi + 0.01), g.hi + 0.01);
+    }
+    return 0;
+}
+
 void print_tracking(const char *name, const Tracking &plain, const Tracking &ff) {
     std::printf("%-22s plain %.4f %.4f %.4f   feedforward %.4f %.4f %.4f%s\n", name, plain.rms_deg[0], plain.rms_deg[1],
                 plain.rms_deg[2], ff.rms_deg[0], ff.rms_deg[1], ff.rms_deg[2],
@@ -155,6 +185,7 @@ int main(int argc, char **argv) {
     if (what == "margins") return run_margins();
     if (what == "timing") return run_timing();
     if (what == "robust" && argc > 2) return run_robust(argv[2]);
-    std::fprintf(stderr, "usage: dpc_design_bench margins|timing|robust CSV\n");
+    if (what == "edges") return run_edges();
+    std::fprintf(stderr, "usage: dpc_design_bench margins|timing|edges|robust CSV\n");
     return 2;
 }

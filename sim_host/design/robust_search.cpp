@@ -181,6 +181,47 @@ bool better(const Candidate &a, const Candidate &b) {
     return a.score < b.score;
 }
 
+void compass_search(Evaluator &eval, const SearchSettings &settings, double required_delay, Point at, int budget,
+                    Candidate &incumbent, std::vector<Candidate> &visited) {
+    double step = settings.compass_initial_step;
+    int evaluations = 0;
+    while (step >= settings.compass_min_step && evaluations < budget) {
+        std::vector<Point> polls;
+        for (int i = 0; i < kContinuous; ++i)
+            for (double sign : {-1.0, 1.0}) {
+                Point p = at;
+                p.u[static_cast<size_t>(i)] = std::clamp(p.u[static_cast<size_t>(i)] + sign * step, 0.0, 1.0);
+                if (p.u[static_cast<size_t>(i)] != at.u[static_cast<size_t>(i)]) polls.push_back(p);
+            }
+        for (int dr : {-1, 1}) {
+            Point p = at;
+            p.order += dr;
+            if (p.order >= 0 && p.order <= kMaxSearchOrder) polls.push_back(p);
+        }
+        std::vector<Candidate> polled(polls.size());
+        const bool incumbent_feasible = incumbent.meets_margins && incumbent.beats_comparison;
+        parallel_for(static_cast<int>(polls.size()), settings.threads, [&](int i) {
+            Candidate &c = polled[static_cast<size_t>(i)];
+            c.choice = choice_at(polls[static_cast<size_t>(i)]);
+            c.stage = "compass";
+            Design d;
+            if (!eval.simulate(c, d)) return;
+            if (incumbent_feasible && (!c.beats_comparison || !(c.score < incumbent.score))) return;  // cannot win
+            eval.check_margins(c, d, incumbent_feasible);
+            if (c.meets_margins) c.delay_margin = required_delay;
+        });
+        evaluations += static_cast<int>(polls.size());
+        const Candidate &best_poll = *std::min_element(polled.begin(), polled.end(), better);
+        visited.insert(visited.end(), polled.begin(), polled.end());
+        if (better(best_poll, incumbent)) {
+            incumbent = best_poll;
+            at = point_of(incumbent.choice);
+        } else {
+            step *= 0.5;
+        }
+    }
+}
+
 std::vector<Point> latin_hypercube(int n, unsigned seed) {
     std::mt19937 rng(seed);
     auto uniform = [&rng]() { return (static_cast<double>(rng()) + 0.5) / 4294967296.0; };
@@ -266,46 +307,36 @@ SearchResult robust_search(const Design &base, const Design &reference, const De
     });
     result.visited = stage1;
 
-    // Stage 2: compass search from the best of stage 1.
-    Candidate incumbent = *std::min_element(stage1.begin(), stage1.end(), better);
-    Point at = point_of(incumbent.choice);
-    double step = settings.compass_initial_step;
-    int evaluations = 0;
-    while (step >= settings.compass_min_step && evaluations < settings.compass_max_evaluations) {
-        std::vector<Point> polls;
-        for (int i = 0; i < kContinuous; ++i)
-            for (double sign : {-1.0, 1.0}) {
-                Point p = at;
-                p.u[static_cast<size_t>(i)] = std::clamp(p.u[static_cast<size_t>(i)] + sign * step, 0.0, 1.0);
-                if (p.u[static_cast<size_t>(i)] != at.u[static_cast<size_t>(i)]) polls.push_back(p);
-            }
-        for (int dr : {-1, 1}) {
-            Point p = at;
-            p.order += dr;
-            if (p.order >= 0 && p.order <= kMaxSearchOrder) polls.push_back(p);
+    // Stage 2: compass searches from the best designs of stage 1 in distinct basins.
+    std::vector<Candidate> ranked = stage1;
+    std::sort(ranked.begin(), ranked.end(), better);
+    std::vector<Point> starts;
+    for (const Candidate &c : ranked) {
+        if (static_cast<int>(starts.size()) == std::max(1, settings.compass_starts)) break;
+        const bool feasible = c.meets_margins && c.beats_comparison;
+        if (!starts.empty() && !feasible) break;  // only the first start may be infeasible
+        const Point p = point_of(c.choice);
+        bool distinct = true;
+        for (const Point &q : starts) {
+            double d2 = 0;
+            for (int i = 0; i < kContinuous; ++i) d2 += std::pow(p.u[static_cast<size_t>(i)] - q.u[static_cast<size_t>(i)], 2);
+            distinct = distinct && std::sqrt(d2) > settings.compass_start_separation;
         }
-        std::vector<Candidate> polled(polls.size());
-        const bool incumbent_feasible = incumbent.meets_margins && incumbent.beats_comparison;
-        parallel_for(static_cast<int>(polls.size()), settings.threads, [&](int i) {
-            Candidate &c = polled[static_cast<size_t>(i)];
-            c.choice = choice_at(polls[static_cast<size_t>(i)]);
-            c.stage = "compass";
-            Design d;
-            if (!eval.simulate(c, d)) return;
-            if (incumbent_feasible && (!c.beats_comparison || !(c.score < incumbent.score))) return;  // cannot win
-            eval.check_margins(c, d, incumbent_feasible);
-            if (c.meets_margins) c.delay_margin = required_delay;
-        });
-        evaluations += static_cast<int>(polls.size());
-        const Candidate &best_poll = *std::min_element(polled.begin(), polled.end(), better);
-        result.visited.insert(result.visited.end(), polled.begin(), polled.end());
-        if (better(best_poll, incumbent)) {
-            incumbent = best_poll;
-            at = point_of(incumbent.choice);
-        } else {
-            step *= 0.5;
-        }
+        if (distinct) starts.push_back(p);
     }
+    Candidate best = ranked.front();
+    const int budget = settings.compass_max_evaluations / static_cast<int>(starts.size());
+    for (const Point &start : starts) {
+        Candidate incumbent;
+        for (const Candidate &c : ranked)
+            if (point_of(c.choice).u == start.u && point_of(c.choice).order == start.order) {
+                incumbent = c;
+                break;
+            }
+        compass_search(eval, settings, required_delay, start, budget, incumbent, result.visited);
+        if (better(incumbent, best)) best = incumbent;
+    }
+    const Candidate &incumbent = best;
     result.best = incumbent;
     result.found = incumbent.meets_margins && incumbent.beats_comparison;
     result.spectral_radii = eval.spectral_radii();

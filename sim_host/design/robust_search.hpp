@@ -19,8 +19,9 @@
 //   1. a space-filling Latin-hypercube sample of the whole box (plus seeds), each design
 //      simulated and its delay margin scanned: a global map, which is also the trade-off
 //      figure's data;
-//   2. a compass (pattern) search from the best feasible design: poll +-step along each
-//      coordinate, move to the best feasible improvement, halve the step when none.
+//   2. compass (pattern) searches from the best feasible designs of distinct basins: poll
+//      +-step along each coordinate, move to the best feasible improvement, halve the step
+//      when none.
 //      Derivative-free and needing only a feasibility oracle, it suits non-smooth
 //      constraints. Stability is checked only for a candidate whose score would improve
 //      on the incumbent, fail-fast in the order the checks usually fail.
@@ -56,7 +57,9 @@ struct Requirements {
 
 struct SearchSettings {
     int latin_hypercube_samples = 120;
-    int compass_max_evaluations = 160;
+    int compass_max_evaluations = 160;  ///< shared among the starts
+    int compass_starts = 2;             ///< the best feasible first-stage designs, this far apart:
+    double compass_start_separation = 0.3;  ///< (Euclidean, in the unit box of the coordinates)
     double compass_initial_step = 0.2;  ///< fraction of each coordinate's range (order: +-1)
     double compass_min_step = 0.0125;
     double check_delay_step = 0.5;      ///< [samples] grid of the delay check within the requirement

@@ -170,12 +170,24 @@ private:
     std::atomic_int radii_{0};
 };
 
-/// Feasible candidates first, by score; then those whose every check ran, by how far from
-/// stable they are; then the rest, by score.
-bool better(const Candidate &a, const Candidate &b) {
+/// The score of a candidate that tracks well enough but is unstable somewhere, inflated
+/// by how unstable: e^(weight (rho - 1)).
+double penalized_score(const Candidate &c, double weight) {
+    return c.score * std::exp(weight * std::max(0.0, c.worst_rho - 1));
+}
+
+/// Feasible candidates first, by score; then those that track well enough with every check
+/// run, by penalized score; then the other checked ones, by how far from stable they are;
+/// then the rest, by score. The starts are ranked with a mild penalty (weight 100: a factor
+/// 2.7 at rho = 1.01), so that designs that track well but miss a margin start a search;
+/// the compass search uses a strong one (weight 1000), so that it restores stability first.
+bool better(const Candidate &a, const Candidate &b, double weight) {
     const bool fa = a.meets_margins && a.beats_comparison, fb = b.meets_margins && b.beats_comparison;
     if (fa != fb) return fa;
     if (fa) return a.score < b.score;
+    const bool ta = a.checked && a.beats_comparison, tb = b.checked && b.beats_comparison;
+    if (ta != tb) return ta;
+    if (ta) return penalized_score(a, weight) < penalized_score(b, weight);
     if (a.checked != b.checked) return a.checked;
     if (a.checked) return a.worst_rho < b.worst_rho;
     return a.score < b.score;
@@ -183,6 +195,7 @@ bool better(const Candidate &a, const Candidate &b) {
 
 void compass_search(Evaluator &eval, const SearchSettings &settings, double required_delay, Point at, int budget,
                     Candidate &incumbent, std::vector<Candidate> &visited) {
+    auto in_compass = [](const Candidate &a, const Candidate &b) { return better(a, b, 1000); };
     double step = settings.compass_initial_step;
     int evaluations = 0;
     while (step >= settings.compass_min_step && evaluations < budget) {
@@ -211,9 +224,9 @@ void compass_search(Evaluator &eval, const SearchSettings &settings, double requ
             if (c.meets_margins) c.delay_margin = required_delay;
         });
         evaluations += static_cast<int>(polls.size());
-        const Candidate &best_poll = *std::min_element(polled.begin(), polled.end(), better);
+        const Candidate &best_poll = *std::min_element(polled.begin(), polled.end(), in_compass);
         visited.insert(visited.end(), polled.begin(), polled.end());
-        if (better(best_poll, incumbent)) {
+        if (in_compass(best_poll, incumbent)) {
             incumbent = best_poll;
             at = point_of(incumbent.choice);
         } else {
@@ -309,12 +322,12 @@ SearchResult robust_search(const Design &base, const Design &reference, const De
 
     // Stage 2: compass searches from the best designs of stage 1 in distinct basins.
     std::vector<Candidate> ranked = stage1;
-    std::sort(ranked.begin(), ranked.end(), better);
+    auto for_start = [](const Candidate &a, const Candidate &b) { return better(a, b, 100); };
+    std::sort(ranked.begin(), ranked.end(), for_start);
     std::vector<Point> starts;
     for (const Candidate &c : ranked) {
         if (static_cast<int>(starts.size()) == std::max(1, settings.compass_starts)) break;
-        const bool feasible = c.meets_margins && c.beats_comparison;
-        if (!starts.empty() && !feasible) break;  // only the first start may be infeasible
+        if (!c.beats_comparison || !c.checked) break;  // a start tracks well enough, checked in full
         const Point p = point_of(c.choice);
         bool distinct = true;
         for (const Point &q : starts) {
@@ -324,6 +337,7 @@ SearchResult robust_search(const Design &base, const Design &reference, const De
         }
         if (distinct) starts.push_back(p);
     }
+    if (starts.empty()) starts.push_back(point_of(ranked.front().choice));
     Candidate best = ranked.front();
     const int budget = settings.compass_max_evaluations / static_cast<int>(starts.size());
     for (const Point &start : starts) {
@@ -334,7 +348,7 @@ SearchResult robust_search(const Design &base, const Design &reference, const De
                 break;
             }
         compass_search(eval, settings, required_delay, start, budget, incumbent, result.visited);
-        if (better(incumbent, best)) best = incumbent;
+        if (better(incumbent, best, 1000)) best = incumbent;
     }
     const Candidate &incumbent = best;
     result.best = incumbent;

@@ -19,9 +19,11 @@
 //   1. a space-filling Latin-hypercube sample of the whole box (plus seeds), each design
 //      simulated and its delay margin scanned: a global map, which is also the trade-off
 //      figure's data;
-//   2. compass (pattern) searches from the best feasible designs of distinct basins: poll
-//      +-step along each coordinate, move to the best feasible improvement, halve the step
-//      when none.
+//   2. compass (pattern) searches from the best designs of stage 1 in distinct basins:
+//      poll +-step along each coordinate, move to the best improvement (feasible first,
+//      then by a score penalized with e^(1000 (rho - 1)): a start that tracks well but
+//      misses a margin restores stability first), halve the step when none. The starts
+//      are ranked with a milder penalty, e^(100 (rho - 1)).
 //      Derivative-free and needing only a feasibility oracle, it suits non-smooth
 //      constraints. Stability is checked only for a candidate whose score would improve
 //      on the incumbent, fail-fast in the order the checks usually fail.
@@ -57,8 +59,9 @@ struct Requirements {
 
 struct SearchSettings {
     int latin_hypercube_samples = 120;
-    int compass_max_evaluations = 160;  ///< shared among the starts
-    int compass_starts = 2;             ///< the best feasible first-stage designs, this far apart:
+    int compass_max_evaluations = 200;  ///< shared among the starts
+    int compass_starts = 2;             ///< the best first-stage designs (by feasibility, then a
+                                        ///< score penalized by instability), this far apart:
     double compass_start_separation = 0.3;  ///< (Euclidean, in the unit box of the coordinates)
     double compass_initial_step = 0.2;  ///< fraction of each coordinate's range (order: +-1)
     double compass_min_step = 0.0125;

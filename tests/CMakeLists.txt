@@ -46,7 +46,9 @@ add_executable(dpc_design_tests
   test_main.cpp
   test_design_closed_loop.cpp
   test_design_gains.cpp
-  test_design_margins.cpp)
+  test_design_margins.cpp
+  test_design_search.cpp
+  test_design_robust.cpp)
 target_include_directories(dpc_design_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dpc_design_tests PRIVATE dpc_designlib doctest::doctest)
 dpc_set_warnings(dpc_design_tests)

@@ -1,9 +1,9 @@
 // The exact margins of the paper design (Table II's K and L, r = 2, omega0 = 0.35, h = 30,
 // T = 0.01, Euler, 10 kg) against simulation: just inside every edge the real controller's
 // closed loop with the mismatched plant stays bounded, just outside it grows. "Just" is one
-// resolution step beyond the reported edge on either side (0.01 sample, 0.05 kg, 0.005 in
-// gain; one sample for whole delays); the run is long enough for the spectral radius there
-// to show: rho^(N/2) >= 1e3 either way. Also the claims about the paper design.
+// resolution step inside the reported edge and two beyond it (steps of 0.01 sample, 0.05 kg,
+// 0.005 in gain; for whole delays the last stable offset and the next); the run is long
+// enough for the spectral radius there to show (steps_to_show). Also the claims about the paper design.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -23,25 +23,6 @@ const dd::Margins &paper_margins() {
     return m;
 }
 
-/// max |x| over the second quarter and over the last quarter of an N-step run of the real
-/// controller against `plant`, from a random start (state and the plant's past inputs),
-/// reference 0, no disturbance.
-std::pair<double, double> envelopes(const ParamsD &p, const dd::TruePlant &plant, long steps) {
-    ControllerD<64, 4> ctl;
-    REQUIRE(ctl.init(p) == Status::Ok);
-    design::MismatchedPlant sim = plant_from_random_start(plant, p.trim_input, 5);
-    double early = 0, late = 0;
-    for (long k = 0; k < steps; ++k) {
-        VecU u = VecU::Zero();
-        REQUIRE(ctl.step(sim.state(), VecX::Zero(), nullptr, u) == Status::Ok);
-        sim.advance(u);
-        const double size = sim.state().cwiseAbs().maxCoeff();
-        if (k >= steps / 4 && k < steps / 2) early = std::max(early, size);
-        if (k >= 3 * steps / 4) late = std::max(late, size);
-    }
-    return {early, late};
-}
-
 /// The analysis says stable inside and unstable outside; the simulation must agree.
 void check_edge(const ParamsD &p, const dd::TruePlant &inside, const dd::TruePlant &outside) {
     const double rho_in = dd::closed_loop_spectral_radius(p, inside);
@@ -50,12 +31,9 @@ void check_edge(const ParamsD &p, const dd::TruePlant &inside, const dd::TruePla
     CAPTURE(rho_out);
     REQUIRE(rho_in < 1);
     REQUIRE(rho_out > 1);
-    auto steps_for = [](double rho) {
-        return std::min(600000L, std::max(4000L, static_cast<long>(std::ceil(4 * std::log(1e3) / std::fabs(std::log(rho))))));
-    };
-    const auto in = envelopes(p, inside, steps_for(rho_in));
+    const auto in = envelopes(p, inside, steps_to_show(rho_in));
     CHECK(in.second < in.first);  // decaying
-    const auto out = envelopes(p, outside, steps_for(rho_out));
+    const auto out = envelopes(p, outside, steps_to_show(rho_out));
     CHECK(out.second > 100 * out.first);  // growing
 }
 

@@ -154,7 +154,7 @@ int run_robust(const char *csv_path) {
                 b.failed_check.empty() ? "" : ", fails at ", b.failed_check.c_str());
     print_tracking("best", b.plain, b.feedforward);
     const DesignChoice &c = b.choice;
-    std::printf("  K row scales %.6g %.6g %.6g\n  observer mu %.8g %.8g %.8g\n  omega0 %.6g  r %d  filter pole %.8g\n",
+    std::printf("  K row scales %.17g %.17g %.17g\n  observer mu %.17g %.17g %.17g\n  omega0 %.17g  r %d  filter pole %.17g\n",
                 c.k_scale[0], c.k_scale[1], c.k_scale[2], c.observer_eigenvalue[0], c.observer_eigenvalue[1],
                 c.observer_eigenvalue[2], c.omega0_rad_s, c.predictor_order, c.filter_pole);
     Design best;

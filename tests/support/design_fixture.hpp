@@ -2,6 +2,12 @@
 // state and past input history (deterministic: wobble, not <random>).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include <doctest/doctest.h>
+
 #include "mismatched_plant.hpp"
 #include "support/paper_fixture.hpp"
 
@@ -16,6 +22,30 @@ inline design::MismatchedPlant plant_from_random_start(const design::TruePlant &
     for (int j = 1; j <= static_cast<int>(plant.delay_steps) + 1; ++j)
         sim.set_past_input(j, VecU(-trim_input + 0.01 * VecU(wobble(j, 0), wobble(j, 1), wobble(j, 2))));
     return sim;
+}
+
+/// max |x| over the second quarter and over the last quarter of an N-step run of the real
+/// controller against `plant`, from a random start, reference 0, no disturbance.
+inline std::pair<double, double> envelopes(const ParamsD &p, const design::TruePlant &plant, long steps) {
+    ControllerD<64, 4> ctl;
+    REQUIRE(ctl.init(p) == Status::Ok);
+    design::MismatchedPlant sim = plant_from_random_start(plant, p.trim_input, 5);
+    double early = 0, late = 0;
+    for (long k = 0; k < steps; ++k) {
+        VecU u = VecU::Zero();
+        REQUIRE(ctl.step(sim.state(), VecX::Zero(), nullptr, u) == Status::Ok);
+        sim.advance(u);
+        const double size = sim.state().cwiseAbs().maxCoeff();
+        if (k >= steps / 4 && k < steps / 2) early = std::max(early, size);
+        if (k >= 3 * steps / 4) late = std::max(late, size);
+    }
+    return {early, late};
+}
+
+/// Steps for a mode of spectral radius rho to change the envelope by a factor 1e6 over
+/// half the run, N/2 |ln rho| = ln 1e6, within 4000 .. 600 000.
+inline long steps_to_show(double rho) {
+    return std::min(600000L, std::max(4000L, static_cast<long>(std::ceil(4 * std::log(1e3) / std::fabs(std::log(rho))))));
 }
 
 }  // namespace dpc::test

@@ -1,0 +1,60 @@
+// The robust design search's bookkeeping, on a tiny budget: the reference and comparison
+// designs' tracking are the study's, every visited design is recorded, invalid choices are
+// named, and the CSV has one row per visited design.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "robust_search.hpp"
+#include "support/paper_fixture.hpp"
+
+using namespace dpc;
+using namespace dpc::test;
+namespace dd = dpc::design;
+
+TEST_CASE("design_from_choice scales K by rows, places the observer, and names an invalid choice") {
+    const ParamsD paper = paper_params();
+    dd::DesignChoice c;
+    c.k_scale = {{0.5, 1, 2}};
+    c.observer_eigenvalue = {{0.9, 0.95, 0.99}};
+    c.omega0_rad_s = 0.5;
+    c.predictor_order = 1;
+    c.filter_pole = 0.97;
+    ParamsD d;
+    REQUIRE(dd::design_from_choice(paper, c, d) == "");
+    CHECK(max_abs_diff(d.K.row(0), 0.5 * paper.K.row(0)) == 0.0);
+    CHECK(max_abs_diff(d.K.row(2), 2 * paper.K.row(2)) == 0.0);
+    CHECK((Eigen::Matrix3d::Identity() - d.L * d.B).diagonal().isApprox(Eigen::Vector3d(0.9, 0.95, 0.99), 1e-13));
+    CHECK(d.filter_pole == 0.97);
+    CHECK(d.mode == Mode::Proposed);
+    c.predictor_order = 29;
+    CHECK(dd::design_from_choice(paper, c, d).find("r = 29") != std::string::npos);
+    c.predictor_order = 1;
+    c.filter_pole = 1;
+    CHECK(dd::design_from_choice(paper, c, d).find("filter pole") != std::string::npos);
+}
+
+TEST_CASE("a search on a tiny budget records every design it visits") {
+    const ParamsD paper = paper_params();
+    ParamsD corrected = paper;
+    corrected.mode = Mode::Corrected;
+    dd::SearchSettings s;
+    s.latin_hypercube_samples = 3;
+    s.compass_max_evaluations = 0;
+    const dd::SearchResult r = dd::robust_search(paper, paper, corrected, dd::PlantFamily{}, dd::Requirements{}, s);
+    // The study's numbers (README): proposed 0.2141 / 0.2269 / 0.0279, corrected 1.8098 / 0.6272 / 0.9742.
+    CHECK(r.reference_plain.rms_deg[0] == doctest::Approx(0.2141).epsilon(3e-4));
+    CHECK(r.reference_plain.rms_deg[2] == doctest::Approx(0.0279).epsilon(2e-3));
+    CHECK(r.comparison_plain.rms_deg[0] == doctest::Approx(1.8098).epsilon(3e-4));
+    CHECK(r.comparison_plain.rms_deg[1] == doctest::Approx(0.6272).epsilon(3e-4));
+    REQUIRE(r.visited.size() == 4);  // the quick study as a seed, and 3 samples
+    CHECK(r.visited[0].stage == "seed");
+    // The seed is the quick study: 0.37 / 0.11 / 0.58 deg, stable for h-2..h+2.
+    CHECK(r.visited[0].plain.rms_deg[0] == doctest::Approx(0.37).epsilon(0.05));
+    CHECK(r.visited[0].delay_margin >= 2);
+    CHECK(r.spectral_radii > 0);
+    const std::string csv = dd::visited_csv(r);
+    CHECK(csv.rfind("stage,k_scale_roll,", 0) == 0);
+    CHECK(std::count(csv.begin(), csv.end(), '\n') == 5);
+}

@@ -6,7 +6,8 @@ and the chosen one marked.
     plot_tradeoff.py VISITED.csv OUT.png [--paper MARGIN SCORE] [--best MARGIN SCORE]
 
 The delay margin is the largest d on the search's check grid with every true delay in
-h - d .. h + d stable (the grid's resolution, 0.5 sample by default); the score is the worst
+h - d .. h + d stable (the grid's resolution, 0.5 sample by default; designs whose margin
+the search did not establish are left out); the score is the worst
 axis of the last-60 % RMS tracking error relative to the paper design (1 = as good).
 """
 import csv
@@ -32,7 +33,7 @@ def main(argv):
     for feasible, colour, label in ((False, "0.7", "visited"), (True, "tab:green", "meets every target")):
         pts = [(float(r["delay_margin_samples"]), float(r["score"])) for r in rows
                if (r["meets_margins"] == "1" and r["beats_comparison"] == "1") == feasible
-               and r["score"] not in ("inf", "nan")]
+               and r["score"] not in ("inf", "nan") and r["delay_margin_samples"] != "nan"]
         if pts:
             ax.scatter([p[0] for p in pts], [p[1] for p in pts], s=10, c=colour, label=label)
     if "paper" in marks:

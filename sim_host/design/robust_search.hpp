@@ -32,6 +32,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -81,8 +82,9 @@ struct Candidate {
     std::string failed_check;       ///< the first check point found unstable
     double worst_rho = 0;           ///< largest rho over the check points evaluated
     /// [samples] largest d on the check grid with [-d, d] stable: scanned up to the limit in
-    /// the first stage; in the compass stage the requirement itself for a feasible design.
-    double delay_margin = 0;
+    /// the first stage; in the compass stage the requirement itself for a feasible design,
+    /// NaN (not known) for the others.
+    double delay_margin = std::numeric_limits<double>::quiet_NaN();
     std::string stage;              ///< "seed", "lhs" or "compass"
 };
 

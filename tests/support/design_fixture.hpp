@@ -31,14 +31,16 @@ inline std::pair<double, double> envelopes(const ParamsD &p, const design::TrueP
     REQUIRE(ctl.init(p) == Status::Ok);
     design::MismatchedPlant sim = plant_from_random_start(plant, p.trim_input, 5);
     double early = 0, late = 0;
+    long rejected = 0;  // one assertion for the run, not one per step
     for (long k = 0; k < steps; ++k) {
         VecU u = VecU::Zero();
-        REQUIRE(ctl.step(sim.state(), VecX::Zero(), nullptr, u) == Status::Ok);
+        rejected += ctl.step(sim.state(), VecX::Zero(), nullptr, u) != Status::Ok;
         sim.advance(u);
         const double size = sim.state().cwiseAbs().maxCoeff();
         if (k >= steps / 4 && k < steps / 2) early = std::max(early, size);
         if (k >= 3 * steps / 4) late = std::max(late, size);
     }
+    REQUIRE(rejected == 0);
     return {early, late};
 }
 

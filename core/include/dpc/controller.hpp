@@ -13,7 +13,8 @@
 // owns the object, which holds no pointer and can live in static memory. No heap, no
 // exceptions, no I/O. Every step does the same arithmetic for a given mode. A step whose
 // inputs are not finite writes nothing; one whose results are not finite writes only
-// scratch (the predictor's spare buffer); both return the safe command.
+// scratch (the spare buffers of the predictor and the robustness filter); both return the
+// safe command.
 #pragma once
 
 #include <cstdint>
@@ -83,7 +84,8 @@ public:
         s.net_input.fill(VecU::Zero());
         s.horizon_input.fill(VecU::Zero());
         s.predictions.fill(VecX::Zero());
-        s.filtered_error.setZero();
+        s.filtered_error[0] = s.filtered_error[1] = VecX::Zero();
+        s.filter_current = 0;
         s.last = Recorded{VecU::Zero(), VecU::Zero(), VecX::Zero(), VecU::Zero(), 0};
     }
 
@@ -147,21 +149,28 @@ public:
         // (3d) chi(k) = xp(k) + e_f(k). The prediction error e(k) = x(k) - xp(k-h) counts once
         // xp(k-h) exists; the "exists" test is a 0/1 weight rather than a branch, so steps
         // before and after k = h cost the same. The robustness filter
-        // e_f(k) = p e_f(k-1) + (1 - p) e(k) starts from e_f = 0; with p = 0 (the paper) e_f is
-        // e itself, taken as it is, so that the result keeps today's bits, signed zeros included.
-        VecX chi, filtered_error;
-        const bool corrects = uses_prediction_correction(c.mode);
+        // e_f(k) = p e_f(k-1) + (1 - p) e(k) starts from e_f = 0 and writes its next state into
+        // its spare buffer, like the predictor. With p = 0 (the paper, a configuration, not
+        // data) e_f is e itself, taken as it is: today's bits, signed zeros included.
+        VecX chi;
+        const bool filtered = uses_prediction_correction(c.mode) && c.filter_pole > Scalar(0);
         if (c.mode == Mode::None) {
             chi = x;
-        } else if (corrects) {
+        } else if (uses_prediction_correction(c.mode)) {
             const Scalar have_past_prediction = s.last.steps >= static_cast<std::uint32_t>(h) ? Scalar(1) : Scalar(0);
             const VecX &past_prediction = s.predictions.newest(h - 1);
-            const bool filtered = c.filter_pole > Scalar(0);  // configuration, not data
-            DPC_UNROLL
-            for (int r = 0; r < NX; ++r) {
-                const Scalar error = have_past_prediction * (x(r) - past_prediction(r));
-                filtered_error(r) = filtered ? c.filter_pole * s.filtered_error(r) + c.filter_gain * error : error;
-                chi(r) = xp(r) + filtered_error(r);
+            if (filtered) {
+                const VecX &e_f = s.filtered_error[s.filter_current];
+                VecX &e_f_next = state_.filtered_error[1u - s.filter_current];
+                DPC_UNROLL
+                for (int r = 0; r < NX; ++r) {
+                    const Scalar error = have_past_prediction * (x(r) - past_prediction(r));
+                    e_f_next(r) = c.filter_pole * e_f(r) + c.filter_gain * error;
+                    chi(r) = xp(r) + e_f_next(r);
+                }
+            } else {
+                DPC_UNROLL
+                for (int r = 0; r < NX; ++r) chi(r) = xp(r) + have_past_prediction * (x(r) - past_prediction(r));
             }
         } else {
             chi = xp;
@@ -193,7 +202,7 @@ public:
         w.net_input.push(net_input);
         w.horizon_input.push(horizon_input);
         w.predictions.push(xp);
-        if (corrects) w.filtered_error = filtered_error;
+        if (filtered) w.filter_current = 1u - w.filter_current;
         Recorded &t = w.last;
         t.dhat = dhat;
         t.dpred = Dhat;
@@ -251,7 +260,8 @@ private:
         RingBuffer<VecU, Capacity> net_input;      ///< u(j) + M_d, j = k-1, k-2, ...
         RingBuffer<VecU, Capacity> horizon_input;  ///< w(j) = u(j) + M_d + Dhat(j) (Dhat only in proposed)
         RingBuffer<VecX, Capacity> predictions;    ///< xp(j)
-        VecX filtered_error;                       ///< e_f(k-1), the robustness filter's state
+        VecX filtered_error[2];                    ///< e_f(k-1) and a spare, see step() (used if p > 0)
+        unsigned filter_current;
         Recorded last;
     };
 

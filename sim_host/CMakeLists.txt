@@ -54,3 +54,6 @@ target_compile_definitions(dpc_campaign PRIVATE
   DPC_PYTHON="${DPC_PYTHON_EXECUTABLE}"
   DPC_CAMPAIGN_PLOT="${CMAKE_CURRENT_SOURCE_DIR}/plot/plot_campaign.py")
 dpc_set_warnings(dpc_campaign)
+
+# The design engine: gains, exact margins, robust search (sim_host/design/).
+add_subdirectory(design)

@@ -21,6 +21,7 @@ add_executable(dpc_tests
   test_measurement_noise.cpp
   test_dropout.cpp
   test_campaign.cpp
+  test_correction_filter.cpp
   c_api_from_c.c)
 target_include_directories(dpc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(dpc_tests PRIVATE DPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -61,3 +62,16 @@ target_link_libraries(dpc_long_tests PRIVATE dpc_study doctest::doctest)
 dpc_set_warnings(dpc_long_tests)
 add_test(NAME long_run COMMAND dpc_long_tests)
 set_tests_properties(long_run PROPERTIES TIMEOUT 900 LABELS long)
+
+# The design engine: gains, the closed-loop analysis against simulation, margins, search.
+add_executable(dpc_design_tests
+  test_main.cpp
+  test_design_closed_loop.cpp
+  test_design_gains.cpp
+  test_design_margins.cpp
+  test_design_search.cpp
+  test_design_robust.cpp)
+target_include_directories(dpc_design_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dpc_design_tests PRIVATE dpc_designlib doctest::doctest)
+dpc_set_warnings(dpc_design_tests)
+add_test(NAME design COMMAND dpc_design_tests)

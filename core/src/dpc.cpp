@@ -38,6 +38,7 @@ static_assert(static_cast<int>(dpc::Status::StepOverflow) == DPC_ERR_STEP_OVERFL
 static_assert(static_cast<int>(dpc::Status::NullPointer) == DPC_ERR_NULL_POINTER, "status tables disagree");
 static_assert(static_cast<int>(dpc::Status::PrecomputeOverflow) == DPC_ERR_PRECOMPUTE_OVERFLOW, "status tables disagree");
 static_assert(static_cast<int>(dpc::Status::MisalignedStorage) == DPC_ERR_MISALIGNED, "status tables disagree");
+static_assert(static_cast<int>(dpc::Status::BadFilterPole) == DPC_ERR_FILTER_POLE, "status tables disagree");
 static_assert(static_cast<int>(dpc::Status::DropoutLimit) == DPC_ERR_DROPOUT_LIMIT, "status tables disagree");
 static_assert(static_cast<int>(dpc::Mode::None) == DPC_MODE_NONE, "mode tables disagree");
 

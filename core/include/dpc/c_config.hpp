@@ -53,6 +53,7 @@ inline CParams params_from_config(const dpc_config_t &cfg) {
     p.u_min = Eigen::Map<const VecU>(cfg.u_min);
     p.u_max = Eigen::Map<const VecU>(cfg.u_max);
     p.max_dropouts = cfg.max_dropouts;
+    p.filter_pole = cfg.filter_pole;
     return p;
 }
 
@@ -73,6 +74,7 @@ inline dpc_config_t config_from_params(const CParams &p) {
     store_row_major(p.u_min, c.u_min);
     store_row_major(p.u_max, c.u_max);
     c.max_dropouts = static_cast<std::uint16_t>(p.max_dropouts > 65535u ? 65535u : p.max_dropouts);
+    c.filter_pole = p.filter_pole;
     return c;
 }
 

@@ -5,6 +5,7 @@
 //   Dhat(k)  predicted disturbance dhat(k+h|k)                      (3b, eqs. 8-22)
 //   xp(k)    delay-horizon prediction of x(k+h)                     (3c, eq. 5)
 //   chi(k)   xp(k) corrected by the error of xp(k-h) on x(k)        (3d, eq. 29)
+//            through the robustness filter e_f (our extension; p = 0 is the paper)
 //   u(k)   = -K (chi(k) - x_d(k+h)) - Dhat(k) - M_d [+ u_ff], saturated   (3e, eq. 34)
 //   histories of u + M_d, w = u + M_d + Dhat and xp                 (3f)
 //
@@ -20,7 +21,8 @@
 // owns the object, which holds no pointer and can live in static memory. No heap, no
 // exceptions, no I/O. Every step does the same arithmetic for a given mode. A step whose
 // inputs are not finite writes nothing; one whose results are not finite writes only
-// scratch (the predictor's spare buffer); both return the safe command.
+// scratch (the spare buffers of the predictor and the robustness filter); both return the
+// safe command.
 #pragma once
 
 #include <cstdint>
@@ -75,6 +77,8 @@ public:
         c.trim = p.trim_input;
         c.u_min = p.u_min;
         c.u_max = p.u_max;
+        c.filter_pole = p.filter_pole;
+        c.filter_gain = Scalar(1) - p.filter_pole;
         c.observer.configure(p.A, p.B, p.L);
         c.predictor.configure(p.sample_period_s, p.delay_steps, p.predictor_order, p.omega0_rad_s);
         c.horizon.configure(p.A, p.B, p.delay_steps);
@@ -92,6 +96,8 @@ public:
         s.net_input.fill(VecU::Zero());
         s.horizon_input.fill(VecU::Zero());
         s.predictions.fill(VecX::Zero());
+        s.filtered_error[0] = s.filtered_error[1] = VecX::Zero();
+        s.filter_current = 0;
         s.last = Recorded{VecU::Zero(), VecU::Zero(), VecX::Zero(), VecU::Zero(), 0};
         s.state_used = VecX::Zero();
         s.input_acting = VecU::Zero();
@@ -212,16 +218,32 @@ private:
             for (int r = 0; r < NX; ++r) xp(r) += held[r];
         }
 
-        // (3d) chi(k) = xp(k) + (x(k) - xp(k-h)) once xp(k-h) exists. The "exists" test is
-        // a 0/1 weight rather than a branch, so steps before and after k = h cost the same.
+        // (3d) chi(k) = xp(k) + e_f(k). The prediction error e(k) = x(k) - xp(k-h) counts once
+        // xp(k-h) exists; the "exists" test is a 0/1 weight rather than a branch, so steps
+        // before and after k = h cost the same. The robustness filter
+        // e_f(k) = p e_f(k-1) + (1 - p) e(k) starts from e_f = 0 and writes its next state into
+        // its spare buffer, like the predictor. With p = 0 (the paper, a configuration, not
+        // data) e_f is e itself, taken as it is: today's bits, signed zeros included.
         VecX chi;
+        const bool filtered = uses_prediction_correction(c.mode) && c.filter_pole > Scalar(0);
         if (c.mode == Mode::None) {
             chi = x;
         } else if (uses_prediction_correction(c.mode)) {
             const Scalar have_past_prediction = s.last.steps >= static_cast<std::uint32_t>(h) ? Scalar(1) : Scalar(0);
             const VecX &past_prediction = s.predictions.newest(h - 1);
-            DPC_UNROLL
-            for (int r = 0; r < NX; ++r) chi(r) = xp(r) + have_past_prediction * (x(r) - past_prediction(r));
+            if (filtered) {
+                const VecX &e_f = s.filtered_error[s.filter_current];
+                VecX &e_f_next = state_.filtered_error[1u - s.filter_current];
+                DPC_UNROLL
+                for (int r = 0; r < NX; ++r) {
+                    const Scalar error = have_past_prediction * (x(r) - past_prediction(r));
+                    e_f_next(r) = c.filter_pole * e_f(r) + c.filter_gain * error;
+                    chi(r) = xp(r) + e_f_next(r);
+                }
+            } else {
+                DPC_UNROLL
+                for (int r = 0; r < NX; ++r) chi(r) = xp(r) + have_past_prediction * (x(r) - past_prediction(r));
+            }
         } else {
             chi = xp;
         }
@@ -255,6 +277,7 @@ private:
         w.net_input.push(net_input);
         w.horizon_input.push(horizon_input);
         w.predictions.push(xp);
+        if (filtered) w.filter_current = 1u - w.filter_current;
         Recorded &t = w.last;
         t.dhat = dhat;
         t.dpred = Dhat;
@@ -275,6 +298,7 @@ private:
         std::uint32_t max_dropouts;
         VecU trim;
         VecU u_min, u_max;
+        Scalar filter_pole, filter_gain;  ///< p and 1 - p of the robustness filter
         Observer observer;
         Predictor predictor;
         Horizon horizon;
@@ -293,6 +317,8 @@ private:
         RingBuffer<VecU, Capacity> net_input;      ///< u(j) + M_d, j = k-1, k-2, ...
         RingBuffer<VecU, Capacity> horizon_input;  ///< w(j) = u(j) + M_d + Dhat(j) (Dhat only in proposed)
         RingBuffer<VecX, Capacity> predictions;    ///< xp(j)
+        VecX filtered_error[2];                    ///< e_f(k-1) and a spare, see step() (used if p > 0)
+        unsigned filter_current;
         Recorded last;
         VecX state_used;       ///< the state the last accepted step used (measured or bridged)
         VecU input_acting;     ///< u(k-h) + M_d at that step: the input acting on the plant then

@@ -53,9 +53,11 @@ void paper_controller_choices(ControllerParams<Scalar, 6, 3> &out) {
     out.u_min = no_input_limit<Scalar, 3>(false);
     out.u_max = no_input_limit<Scalar, 3>(true);
     out.max_dropouts = static_cast<std::uint32_t>(std::lround(S::dropout_bridge_s / S::sample_period_s));
+    out.filter_pole = Scalar(0);  // the paper's raw correction
 }
 
-/// Controller parameters of Sec. IV for the helicopter `heli` (proposed mode, no limits).
+/// Controller parameters of Sec. IV for the helicopter `heli` (proposed mode, no limits,
+/// no robustness filter).
 /// Returns the model's status (BadModelParams etc.); `out` is complete only on Ok.
 template <typename Scalar>
 Status paper_controller_params(const HeliParams<Scalar> &heli, Discretization method,

@@ -31,6 +31,7 @@ const char *const kUsage =
     "  --feedforward      add u_ff(k+h) = B^+ (x_d(k+h+1) - A x_d(k+h))\n"
     "  --omega0 W         predictor pole omega0 [rad/s]\n"
     "  --order R          predictor order r\n"
+    "  --filter-pole P    robustness filter on the prediction correction, 0 <= P < 1 (0: the paper's)\n"
     "  --delay S          input delay [s] of controller (h_c) and plant together\n"
     "  --mass KG          helicopter mass in model and plant [kg]\n"
     "  --counter-torque N main-rotor counter torque C_mr, a known trim, in model and plant [N m]\n"
@@ -173,6 +174,10 @@ std::string parse_cli(const std::vector<std::string> &args, CliOptions &out) {
         } else if (flag == "--order") {
             if (!value(v) || !parse_long(v, 0, 255, integer)) return "--order needs an integer in 0..255";
             later(Group::Controller, [integer](Study<double> &s) { s.controller.predictor_order = static_cast<int>(integer); });
+        } else if (flag == "--filter-pole") {
+            if (!value(v) || !parse_double(v, number) || !(number >= 0 && number < 1))
+                return "--filter-pole needs a pole p with 0 <= p < 1";
+            later(Group::Controller, [number](Study<double> &s) { s.controller.filter_pole = number; });
         } else if (flag == "--delay") {
             if (!value(v) || !parse_double(v, number) || !(number > 0)) return "--delay needs a positive number [s]";
             later(Group::ModelAndPlant, [number](Study<double> &s) { s.delay_s = s.plant.delay_s = number; });

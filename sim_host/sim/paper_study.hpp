@@ -61,6 +61,7 @@ Study<Scalar> paper_study() {
     s.controller.u_min = paper.u_min;
     s.controller.u_max = paper.u_max;
     s.controller.max_dropouts = paper.max_dropouts;
+    s.controller.filter_pole = paper.filter_pole;
     s.plant.kind = PlantKind::Discrete;
     s.plant.heli = s.model;
     s.plant.delay_s = s.delay_s;

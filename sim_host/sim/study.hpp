@@ -43,6 +43,7 @@ struct ControllerSettings {
     typename D::VecU u_max = no_input_limit<Scalar, 3>(true);   ///< [input units]
     bool feedforward = false;  ///< add u_ff(k+h) = B^+ (x_d(k+h+1) - A x_d(k+h)) (MODEL.md 3e)
     std::uint32_t max_dropouts = 0;  ///< [samples] consecutive dropouts the controller may bridge
+    Scalar filter_pole = Scalar(0);  ///< [-] robustness filter on the eq. (29) correction, 0 <= p < 1 (0: none)
 };
 
 /// The simulated aircraft. It may differ from the controller's model in every field.

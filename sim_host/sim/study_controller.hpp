@@ -57,6 +57,7 @@ Status study_controller_params(const Study<In> &s, ControllerParams<Out, 6, 3> &
     p.u_min = s.controller.u_min.template cast<Out>();
     p.u_max = s.controller.u_max.template cast<Out>();
     p.max_dropouts = s.controller.max_dropouts;
+    p.filter_pole = Out(s.controller.filter_pole);
     return Status::Ok;
 }
 

@@ -403,6 +403,8 @@ void read_controller(const json &j, Study<double> &s) {
     if (const json *v = o.find("u_min")) c.u_min = limits(*v, o.key_path("u_min"), false);
     if (const json *v = o.find("u_max")) c.u_max = limits(*v, o.key_path("u_max"), true);
     if (const json *v = o.find("feedforward")) c.feedforward = boolean(*v, o.key_path("feedforward"));
+    if (const json *v = o.find("filter_pole"))
+        c.filter_pole = number_in(*v, o.key_path("filter_pole"), 0, 1, false, true, "a pole p with 0 <= p < 1");
     if (const json *v = o.find("max_dropouts"))
         c.max_dropouts = static_cast<std::uint32_t>(integer_in(*v, o.key_path("max_dropouts"), 0, 65535));
     o.finish();
@@ -597,6 +599,7 @@ std::string study_to_json(const LoadedStudy &loaded) {
                        {"u_min", limits_to_json(c.u_min)},
                        {"u_max", limits_to_json(c.u_max)},
                        {"feedforward", c.feedforward},
+                       {"filter_pole", c.filter_pole},
                        {"max_dropouts", c.max_dropouts}};
     const PlantSettings<double> &p = s.plant;
     j["plant"] = {{"kind", plant_kind_name(p.kind)},

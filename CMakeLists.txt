@@ -16,6 +16,7 @@ set(DPC_MAX_DELAY 64 CACHE STRING "Delay capacity of libdpc in samples (1..65535
 set(DPC_MAX_ORDER 4 CACHE STRING "Highest disturbance-predictor order of libdpc")
 option(DPC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(DPC_BUILD_TESTS "Build the host tests (needs doctest)" ON)
+option(DPC_COVERAGE "Coverage build of core/ (the coverage preset sets it with its flags)" OFF)
 
 if(NOT DPC_MAX_DELAY MATCHES "^[0-9]+$" OR DPC_MAX_DELAY LESS 1 OR DPC_MAX_DELAY GREATER 65535)
   message(FATAL_ERROR "DPC_MAX_DELAY must be an integer in 1..65535, got '${DPC_MAX_DELAY}'")
@@ -26,6 +27,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(DpcWarnings)
+include(DpcHostTool)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 

@@ -8,6 +8,7 @@ add_library(dpc_study STATIC study/simulation.cpp study/report.cpp study/study_f
 target_include_directories(dpc_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/study)
 target_link_libraries(dpc_study PUBLIC dpc::sim dpc::dpc PRIVATE nlohmann_json::nlohmann_json)
 dpc_set_warnings(dpc_study)
+dpc_host_tool(dpc_study)
 
 # Debian's interpreter carries python3-matplotlib; another python3 earlier on PATH may not.
 find_program(DPC_PYTHON_EXECUTABLE NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -20,6 +21,7 @@ add_library(dpc_sim_cli STATIC dpc_sim/cli.cpp)
 target_include_directories(dpc_sim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dpc_sim)
 target_link_libraries(dpc_sim_cli PUBLIC dpc_study)
 dpc_set_warnings(dpc_sim_cli)
+dpc_host_tool(dpc_sim_cli)
 
 add_executable(dpc_sim dpc_sim/dpc_sim.cpp)
 target_link_libraries(dpc_sim PRIVATE dpc_sim_cli)
@@ -48,6 +50,7 @@ target_link_libraries(dpc_campaign_lib PUBLIC dpc_study)
 find_package(Threads REQUIRED)
 target_link_libraries(dpc_campaign_lib PUBLIC Threads::Threads)
 dpc_set_warnings(dpc_campaign_lib)
+dpc_host_tool(dpc_campaign_lib)
 add_executable(dpc_campaign campaign/dpc_campaign.cpp)
 target_link_libraries(dpc_campaign PRIVATE dpc_campaign_lib)
 target_compile_definitions(dpc_campaign PRIVATE

@@ -12,7 +12,8 @@
 # gcovr's --exclude-throw-branches cannot remove them and they count as untaken. Without
 # exceptions the only branches are the code's own decisions. The heap-ban test and the
 # command-line tests need exceptions and are not part of this run; they run no core line
-# the unit tests do not.
+# the unit tests do not. The host-tool libraries the unit tests link keep exceptions and
+# are left out of the report.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -25,8 +26,11 @@ find build-coverage -name '*.gcda' -delete
 ctest --preset coverage -R '^unit$'
 
 mkdir -p build-coverage/coverage
-report=(gcovr --root . --filter 'core/' --exclude-unreachable-branches --exclude-directories '.*/CompilerId.*'
-        build-coverage)
+# Only the objects built without exceptions: the host-tool libraries the tests link keep
+# theirs (cmake/DpcHostTool.cmake), and their copies of core/'s inline code would bring
+# the exception edges back.
+report=(gcovr --root . --filter 'core/' --exclude-unreachable-branches
+        build-coverage/tests/CMakeFiles/dpc_tests.dir build-coverage/core/CMakeFiles/dpc.dir)
 "${report[@]}" --txt -
 "${report[@]}" --branches --txt -
 "${report[@]}" --html-details build-coverage/coverage/index.html --print-summary \

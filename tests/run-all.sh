@@ -11,28 +11,30 @@ cd "$(dirname "$0")/.."
 presets=("$@")
 [ ${#presets[@]} -gt 0 ] || presets=(host host-sanitize cortex-m7 cortex-m4)
 jobs=$(nproc 2>/dev/null || echo 2)
+# Each stage's heading carries the seconds since the start, so a slow stage shows in CI's log.
+phase() { phase "$* (t = ${SECONDS} s)"; }
 
 for preset in "${presets[@]}"; do
-  echo "=== ${preset} ==="
+  phase "${preset}"
   cmake --preset "${preset}" >/dev/null
   cmake --build --preset "${preset}" -j "${jobs}"
   ctest --preset "${preset}" -j "${jobs}"
   if [ "${preset}" = host ]; then
-    echo "=== API reference (Doxygen; an undocumented public item fails) ==="
+    phase "API reference (Doxygen; an undocumented public item fails)"
     cmake --build --preset host --target docs
   fi
 done
 if [ $# -eq 0 ]; then
-  echo "=== coverage of core/ (>= 95 % lines, >= 90 % branches) ==="
+  phase "coverage of core/ (>= 95 % lines, >= 90 % branches)"
   tests/coverage.sh
-  echo "=== fuzzing the C API, 60 s (ASan + UBSan) ==="
+  phase "fuzzing the C API, 60 s (ASan + UBSan)"
   tests/fuzz/run_fuzz.sh 60
-  echo "=== static analysis: clang-tidy and cppcheck over core/, hal/, firmware/ ==="
+  phase "static analysis: clang-tidy and cppcheck over core/, hal/, firmware/"
   tests/static_analysis.sh || { rc=$?; [ "$rc" -eq 1 ] || exit "$rc"; echo "static analysis: findings above (not gating until fixed)"; }
-  echo "=== robustness study, short run (out/robustness-quick/) ==="
+  phase "robustness study, short run (out/robustness-quick/)"
   /usr/bin/python3 sim_host/robustness/robustness_study.py build out/robustness-quick --quick
-  echo "=== benchmarks, short run (figures into out/bench/) ==="
+  phase "benchmarks, short run (figures into out/bench/)"
   sim_host/bench/run_bench.sh --quick > /dev/null
   grep -A12 "^## Targets" out/bench/bench.md
 fi
-echo "=== all test presets passed: ${presets[*]} ==="
+phase "all test presets passed: ${presets[*]}"

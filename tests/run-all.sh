@@ -12,7 +12,7 @@ presets=("$@")
 [ ${#presets[@]} -gt 0 ] || presets=(host host-sanitize cortex-m7 cortex-m4)
 jobs=$(nproc 2>/dev/null || echo 2)
 # Each stage's heading carries the seconds since the start, so a slow stage shows in CI's log.
-phase() { phase "$* (t = ${SECONDS} s)"; }
+phase() { echo "=== $* (t = ${SECONDS} s) ==="; }
 
 for preset in "${presets[@]}"; do
   phase "${preset}"

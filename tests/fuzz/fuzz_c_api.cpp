@@ -30,9 +30,8 @@
 //   - telemetry reports the last accepted command and the count of accepted steps, all
 //     finite; dpc_reset makes the controller byte for byte what dpc_init left.
 //
-// dpc_step_dropout, when it comes, is one more Op: run_step() takes the call as a
-// function, so the case is `run_step(h, in, slot, dropout_call)` plus its statuses in
-// allowed_step_status().
+// dpc_step_dropout has dpc_step's contract without x: it runs through the same run_step()
+// checks, with DPC_ERR_DROPOUT_LIMIT one more way to be rejected unchanged.
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -137,6 +136,7 @@ bool is_zero3(const float u[3]) {
 
 constexpr int kSlots = 2;
 constexpr int kMaxOps = 4096;
+constexpr int kStatusSlots = 64;  ///< statuses are 0 .. -(kStatusSlots - 1)
 
 struct SlotModel {
     bool running = false;      ///< a dpc_init succeeded on this storage
@@ -154,7 +154,7 @@ struct Harness {
     unsigned char *raw = new unsigned char[kRawBytes];  ///< behind the misaligned pointers (16-aligned by new)
     long op = 0;
     long overflow_replays = 0;
-    long status_count[20] = {};  ///< how often each status came back (-status), for DPC_FUZZ_VERBOSE
+    long status_count[kStatusSlots] = {};  ///< how often each status came back (-status), for DPC_FUZZ_VERBOSE
 };
 
 /// Which storage a call goes to.
@@ -188,7 +188,11 @@ struct Untouched {
     }
 };
 
-bool is_status(int s) { return s <= 0 && s >= -19; }
+/// The enum's values are exactly those dpc_status_str() has a sentence for (one table).
+bool is_status(int s) {
+    return s <= 0 && s > -kStatusSlots &&
+           std::strcmp(dpc_status_str(static_cast<dpc_status_t>(s)), "unknown status code") != 0;
+}
 
 void count_status(Harness &h, int s) {
     if (is_status(s)) ++h.status_count[-s];
@@ -219,7 +223,7 @@ void check_telemetry_fields(const dpc_telemetry_t &t, long op) {
 
 /// One field of the configuration replaced by an arbitrary value (the mode by any int).
 void replace_field(Reader &in, dpc_config_t &cfg) {
-    const std::uint16_t field = in.u16() % 122;
+    const std::uint16_t field = in.u16() % 126;
     if (field == 0) cfg.T = in.number();
     else if (field == 1) cfg.omega0 = in.number();
     else if (field < 38) cfg.A[field - 2] = in.number();
@@ -231,6 +235,8 @@ void replace_field(Reader &in, dpc_config_t &cfg) {
     else if (field < 101) cfg.u_max[field - 98] = in.number();
     else if (field < 110) cfg.delay_steps = in.u16();
     else if (field < 116) cfg.predictor_order = in.byte();
+    else if (field < 119) cfg.filter_pole = in.number();
+    else if (field < 122) cfg.max_dropouts = in.u16();
     else {
         const int mode = static_cast<int>(in.u32());
         std::memcpy(&cfg.mode, &mode, sizeof mode);
@@ -243,6 +249,8 @@ void vary(Reader &in, dpc_config_t &cfg) {
     cfg.delay_steps = static_cast<std::uint16_t>(1 + in.byte() % DPC_MAX_DELAY);
     cfg.mode = static_cast<dpc_mode_t>(in.byte() % 5);
     cfg.predictor_order = static_cast<std::uint8_t>(in.byte() % (DPC_MAX_ORDER + 1));
+    cfg.filter_pole = static_cast<float>(in.byte() % 100) / 100.0f;
+    cfg.max_dropouts = static_cast<std::uint16_t>(in.byte() % 8);
     const float gain = 1.0f + static_cast<float>(static_cast<std::int8_t>(in.byte())) / 256.0f;
     for (float &k : cfg.K) k *= gain;
     if ((in.byte() & 1) != 0) {
@@ -377,6 +385,22 @@ void run_fuzzed_step(Harness &h, Reader &in, const Target &t) {
              (flags & 8) != 0 ? nullptr : u_out, step_call);
 }
 
+dpc_status_t dropout_call(dpc_t *self, const float * /*x: none this sample*/, const float *x_ref, const float *u_ff,
+                          float *u_out) {
+    return dpc_step_dropout(self, x_ref, u_ff, u_out);
+}
+
+void run_fuzzed_dropout(Harness &h, Reader &in, const Target &t) {
+    const std::uint8_t flags = in.byte();
+    float x_ref[6], u_ff[3], u_out[3] = {7, 7, 7};
+    for (float &v : x_ref) v = in.number();
+    const bool with_ff = (flags & 4) != 0;
+    if (with_ff)
+        for (float &v : u_ff) v = in.number();
+    run_step(h, t, nullptr, (flags & 2) != 0 ? nullptr : x_ref, with_ff ? u_ff : nullptr,
+             (flags & 8) != 0 ? nullptr : u_out, dropout_call);
+}
+
 void run_burst(Harness &h, Reader &in, const Target &t) {
     const int n = 1 + in.byte() % 64;
     const float amplitude = in.number();
@@ -456,7 +480,7 @@ void run_safe_command(Harness &h, Reader &in, const Target &t) {
     check_command(h.model[t.slot], u, h.op, s);
 }
 
-enum class Op : std::uint8_t { Init, Step, Burst, Reset, Telemetry, SafeCommand, Count };
+enum class Op : std::uint8_t { Init, Step, Burst, Reset, Telemetry, SafeCommand, Dropout, Count };
 
 }  // namespace
 
@@ -478,6 +502,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
             case Op::Reset: run_reset(h, t); break;
             case Op::Telemetry: run_telemetry(h, in, t); break;
             case Op::SafeCommand: run_safe_command(h, in, t); break;
+            case Op::Dropout: run_fuzzed_dropout(h, in, t); break;
             case Op::Count: break;
         }
         ++h.op;
@@ -488,7 +513,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     print(", overflow replays ");
     print(h.overflow_replays);
     print("; statuses of init and step:");
-    for (int i = 0; i < 20; ++i) {
+    for (int i = 0; i < kStatusSlots; ++i) {
         if (h.status_count[i] == 0) continue;
         print(" ");
         print(static_cast<long>(-i));

@@ -5,7 +5,7 @@ kind, every target and the overflow path, for libFuzzer to mutate from."""
 import os
 import struct
 
-INIT, STEP, BURST, RESET, TELEMETRY, SAFE = range(6)
+INIT, STEP, BURST, RESET, TELEMETRY, SAFE, DROPOUT = range(7)
 SLOT0, SLOT1, NULL = b"\x00", b"\x0c", b"\x0d"
 SPECIALS = {"0": 0, "-0": 1, "1": 2, "-1": 3, "nan": 4, "-nan": 5, "inf": 6, "-inf": 7, "max": 8,
             "-max": 9, "min": 10, "denorm": 11, "-denorm": 12, "1e-30": 13, "1e19": 14, "1e30": 15}
@@ -31,13 +31,18 @@ def init_paper(target=SLOT0):
     return op(INIT, target, b"\x00")
 
 
-def init_variant(delay, mode, order, gain_byte, limits, target=SLOT0):
-    return op(INIT, target, bytes([2, delay - 1, mode, order, gain_byte, 1 if limits else 0]))
+def init_variant(delay, mode, order, gain_byte, limits, target=SLOT0, filter_byte=0, max_dropouts=5):
+    return op(INIT, target, bytes([2, delay - 1, mode, order, filter_byte, max_dropouts, gain_byte, 1 if limits else 0]))
 
 
 def step(x, x_ref, u_ff=None, flags=0, target=SLOT0):
     payload = b"".join(x) + b"".join(x_ref) + (b"".join(u_ff) if u_ff else b"")
     return op(STEP, target, bytes([flags | (4 if u_ff else 0)]) + payload)
+
+
+def dropout(x_ref, u_ff=None, flags=0, target=SLOT0):
+    payload = b"".join(x_ref) + (b"".join(u_ff) if u_ff else b"")
+    return op(DROPOUT, target, bytes([flags | (4 if u_ff else 0)]) + payload)
 
 
 def burst(n, target=SLOT0):  # as bursts of at most 64 steps
@@ -60,7 +65,7 @@ seeds = {
     "garbage_and_null_configs": b"\x33" + op(INIT, SLOT0, b"\x03" + bytes(range(256)) * 2) + op(INIT, SLOT0, b"\x04")
     + init_paper(NULL) + init_paper(misaligned(3)) + step(small, small) + init_paper() + op(INIT, SLOT0, b"\x04"),
     "mutated_config": b"\x44" + op(INIT, SLOT0, b"\x01\x03" + struct.pack("<H", 0) + special("nan")
-                                   + struct.pack("<H", 60) + special("1e30") + struct.pack("<H", 120) + b"\x09\x00\x00\x00")
+                                   + struct.pack("<H", 60) + special("1e30") + struct.pack("<H", 122) + b"\x09\x00\x00\x00")
     + op(INIT, SLOT0, b"\x01\x01" + struct.pack("<H", 105) + struct.pack("<H", 3)) + burst(10),
     "targets": b"\x55" + step(small, small, target=SLOT1) + op(RESET, SLOT1) + op(TELEMETRY, NULL, b"\x00")
     + op(SAFE, misaligned(8), b"\x00") + init_paper(SLOT1) + burst(35, SLOT1) + op(RESET, misaligned(1))
@@ -69,6 +74,13 @@ seeds = {
     "precompute_overflow": b"\x88" + op(INIT, SLOT0, b"\x01\x01" + struct.pack("<H", 0) + bytes([2]) + struct.pack("<f", 1e30)
                                          + struct.pack("<H", 1) + bytes([2]) + struct.pack("<f", 1e-31)) + burst(3),
     "every_mode": b"\x66" + b"".join(init_variant(30, mode, 2, 128, mode % 2 == 0) + burst(70) for mode in range(5)),
+    # Before any measurement, within the paper's 50-sample limit, past it, and back; then a
+    # filtered variant with a limit of 5.
+    "dropout_gaps": b"\x99" + dropout(small) + init_paper() + dropout(small) + burst(40)
+    + b"".join(dropout(small) for _ in range(52)) + step(small, small) + dropout([special("nan")] + small[1:])
+    + dropout(small, [special("inf")] * 3) + dropout(small, flags=2) + dropout(small, flags=8) + dropout(small, target=NULL)
+    + init_variant(30, 0, 2, 128, False, filter_byte=60, max_dropouts=5) + burst(40)
+    + b"".join(dropout(small) for _ in range(7)) + burst(3),
     "short_delays": b"\x77" + init_variant(1, 1, 0, 100, False) + burst(5) + init_variant(2, 0, 0, 100, True)
     + burst(9) + init_variant(64, 0, 4, 130, False) + burst(140),
 }

@@ -48,7 +48,7 @@ add_test(NAME storage_formula_extremes
                  "-DEIGEN=${_eigen_include}" "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/storage_formula"
                  "-DCASES=1:0|1:16|3:7|64:4|65535:16"
                  -P "${CMAKE_CURRENT_SOURCE_DIR}/storage/check_storage_formula.cmake")
-set_tests_properties(storage_formula_extremes PROPERTIES TIMEOUT 600)
+set_tests_properties(storage_formula_extremes PROPERTIES TIMEOUT 600 LABELS build-only)
 
 # The Monte Carlo campaign: the short CI campaign, whole and as two merged shards, equal bit for bit.
 add_test(NAME campaign_shards_merge
@@ -57,6 +57,9 @@ add_test(NAME campaign_shards_merge
 set_tests_properties(campaign_shards_merge PROPERTIES TIMEOUT 600)
 
 # Long runs and determinism (10^7 steps): its own executable, a few seconds in Release.
+# Labelled long, and so not rerun under the sanitizers (CMakePresets.json): it repeats the
+# unit tests' code paths 10^7 times. storage_formula_extremes (build-only) compiles and
+# builds its probes without the sanitizer flags, so it would only repeat itself.
 add_executable(dpc_long_tests test_main.cpp test_long_run.cpp)
 target_link_libraries(dpc_long_tests PRIVATE dpc_study doctest::doctest)
 dpc_set_warnings(dpc_long_tests)

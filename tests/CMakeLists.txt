@@ -58,7 +58,7 @@ set_tests_properties(campaign_shards_merge PROPERTIES TIMEOUT 600)
 
 # Long runs and determinism (10^7 steps): its own executable, a few seconds in Release.
 # Labelled long, and so not rerun under the sanitizers (CMakePresets.json): it repeats the
-# unit tests' code paths 10^7 times. storage_formula_extremes (build-only) compiles and
+# unit tests' code paths 10^7 times. storage_formula_extremes (build-only)
 # builds its probes without the sanitizer flags, so it would only repeat itself.
 add_executable(dpc_long_tests test_main.cpp test_long_run.cpp)
 target_link_libraries(dpc_long_tests PRIVATE dpc_study doctest::doctest)

@@ -72,11 +72,16 @@ mapfile -t sources < <(/usr/bin/python3 -c "import json,sys; [print(e['file']) f
 
 header_regex="^${root}/($(IFS='|'; echo "${dirs[*]}"))/"
 echo "=== clang-tidy ($(clang-tidy-14 --version | grep -o 'version [0-9.]*'))"
-: > "$out/clang-tidy.txt"
-for f in "${sources[@]}"; do
-  clang-tidy-14 -p "$out" --quiet --header-filter="$header_regex" "$f" 2>/dev/null \
-    | grep -E "^${root}/($(IFS='|'; echo "${dirs[*]}"))/.*: (warning|error): " >> "$out/clang-tidy.txt" || true
-done
+# One clang-tidy per source, as many at a time as there are cores (each takes tens of
+# seconds through Eigen's templates); their findings are merged and sorted afterwards.
+mkdir -p "$out/clang-tidy.d"
+rm -f "$out/clang-tidy.d/"*.txt
+finding_regex="^${root}/($(IFS='|'; echo "${dirs[*]}"))/.*: (warning|error): "
+export out header_regex finding_regex
+printf '%s\n' "${sources[@]}" | xargs -P "$(nproc 2>/dev/null || echo 2)" -I{} sh -c \
+  'clang-tidy-14 -p "$out" --quiet --header-filter="$header_regex" "$1" 2>/dev/null \
+     | grep -E "$finding_regex" > "$out/clang-tidy.d/$(echo "$1" | tr / _).txt" || true' sh {}
+cat "$out/clang-tidy.d/"*.txt > "$out/clang-tidy.txt" 2>/dev/null || : > "$out/clang-tidy.txt"
 sort -u -o "$out/clang-tidy.txt" "$out/clang-tidy.txt"   # a header's finding, once
 
 echo "=== cppcheck ($(cppcheck --version))"

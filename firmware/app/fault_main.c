@@ -25,6 +25,7 @@ int main(void)
     /* volatile: the compiler must neither fold the division nor drop it. */
     volatile int32_t numerator = 1;
     volatile int32_t denominator = 0;
+    /* cppcheck-suppress zerodiv ; the fault this image exists to take */
     volatile int32_t quotient = numerator / denominator;
     (void)quotient;
 #elif FAULT_KIND == FAULT_BAD_CALL

@@ -46,32 +46,38 @@ struct Scenario {
 };
 
 #if defined(FC_HOST)
+/// One option that takes a value; false for an unknown option or a bad value.
+bool parse_valued(const char *name, const char *value, Scenario &s) {
+    if (std::strcmp(name, "--mode") == 0) {
+        s.mode = -1;
+        for (int m = 0; m <= 4; ++m)
+            if (std::strcmp(value, dpc_mode_str(static_cast<dpc_mode_t>(m))) == 0) s.mode = m;
+        return s.mode >= 0;
+    }
+    if (std::strcmp(name, "--steps") == 0) {
+        s.steps = static_cast<uint32_t>(std::strtoul(value, nullptr, 10));
+        return true;
+    }
+    if (std::strcmp(name, "--plant") == 0) {
+        s.continuous_plant = std::strcmp(value, "continuous") == 0;
+        return s.continuous_plant || std::strcmp(value, "discrete") == 0;
+    }
+    if (std::strcmp(name, "--inject-nan-at") == 0) {
+        s.inject_nan_at = static_cast<uint32_t>(std::strtoul(value, nullptr, 10));
+        return true;
+    }
+    return false;
+}
+
 /// Host only: --mode M --steps N --rows --plant discrete|continuous --inject-nan-at K.
 bool parse(int argc, char **argv, Scenario &s) {
     for (int i = 1; i < argc; ++i) {
-        const char *a = argv[i];
-        const char *v = i + 1 < argc ? argv[i + 1] : nullptr;
-        if (std::strcmp(a, "--rows") == 0) {
+        if (std::strcmp(argv[i], "--rows") == 0) {
             s.log_rows = 1;
             continue;
         }
-        if (v == nullptr) return false;
+        if (i + 1 >= argc || !parse_valued(argv[i], argv[i + 1], s)) return false;
         ++i;
-        if (std::strcmp(a, "--mode") == 0) {
-            s.mode = -1;
-            for (int m = 0; m <= 4; ++m)
-                if (std::strcmp(v, dpc_mode_str(static_cast<dpc_mode_t>(m))) == 0) s.mode = m;
-            if (s.mode < 0) return false;
-        } else if (std::strcmp(a, "--steps") == 0) {
-            s.steps = static_cast<uint32_t>(std::strtoul(v, nullptr, 10));
-        } else if (std::strcmp(a, "--plant") == 0) {
-            if (std::strcmp(v, "discrete") != 0 && std::strcmp(v, "continuous") != 0) return false;
-            s.continuous_plant = std::strcmp(v, "continuous") == 0;
-        } else if (std::strcmp(a, "--inject-nan-at") == 0) {
-            s.inject_nan_at = static_cast<uint32_t>(std::strtoul(v, nullptr, 10));
-        } else {
-            return false;
-        }
     }
     return true;
 }
@@ -95,7 +101,9 @@ void log_banner(const Scenario &s) {
 }
 
 dpc_t g_controller;  // static storage: the firmware owns it, the library never allocates
-dpc::sim::Study<float> g_study = dpc::sim::paper_study<float>();  // static: a few KiB, off the stack
+// Static: a few KiB, off the stack. Its construction cannot throw on the target (built
+// without exceptions); on the host, running out of memory before main() may end the run.
+dpc::sim::Study<float> g_study = dpc::sim::paper_study<float>();  // NOLINT(cert-err58-cpp)
 
 void study_reference(void *study, uint32_t k, float x_d[6]) {
     const dpc::sim::Study<float> &s = *static_cast<const dpc::sim::Study<float> *>(study);

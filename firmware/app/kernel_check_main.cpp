@@ -43,7 +43,9 @@ int main() {
             for (int r = 0; r < 6; ++r) a[r] = b[r] = next_value();
             dpc::horizon_accumulate_portable<float, 6, 3>(a, g_table, g_inputs, count);
             dpc::horizon_accumulate_vfp(b, g_table, g_inputs, count);
-            mismatches += std::memcmp(a, b, sizeof a) != 0 ? 1u : 0u;
+            // The kernels must agree bit for bit, -0 and NaN payloads included: the object
+            // representation is exactly what is compared.
+            mismatches += std::memcmp(a, b, sizeof a) != 0 ? 1u : 0u;  // NOLINT(bugprone-suspicious-memory-comparison,cert-exp42-c,cert-flp37-c)
             ++compared;
         }
     }

@@ -10,7 +10,7 @@
 namespace {
 
 uint32_t float_bits(float v) {
-    uint32_t b;
+    uint32_t b = 0;
     std::memcpy(&b, &v, sizeof b);
     return b;
 }
@@ -89,7 +89,7 @@ extern "C" void fc_loop_run(dpc_t *controller, const fc_loop_options_t *options,
         stats->step_cost_sum += cost;
         for (int i = 0; i < 6; ++i) stats->checksum = fnv1a(stats->checksum, x[i]);
         for (int i = 0; i < 3; ++i) stats->checksum = fnv1a(stats->checksum, u[i]);
-        if (options->log_rows) log_row(k, x, u);
+        if (options->log_rows != 0) log_row(k, x, u);
         for (int i = 0; i < 6; ++i) stats->x_final[i] = x[i];
         ++stats->steps;
         hal_wait_tick();
@@ -104,7 +104,7 @@ extern "C" void fc_loop_report(const fc_loop_stats_t *stats) {
     fmt_u32(&f, stats->steps);
     fmt_str(&f, " rejected ");
     fmt_u32(&f, stats->rejected);
-    if (stats->rejected) {
+    if (stats->rejected != 0) {
         fmt_str(&f, " first_status ");
         fmt_i32(&f, stats->first_rejection);
         fmt_str(&f, " at ");
@@ -134,10 +134,10 @@ extern "C" void fc_loop_report(const fc_loop_stats_t *stats) {
     fmt_str(&f, "dpc_step cost [");
     fmt_str(&f, hal_cycle_unit());
     fmt_str(&f, "] min ");
-    fmt_u32(&f, stats->steps ? stats->step_cost_min : 0);
+    fmt_u32(&f, stats->steps != 0 ? stats->step_cost_min : 0);
     fmt_str(&f, " max ");
     fmt_u32(&f, stats->step_cost_max);
     fmt_str(&f, " mean ");
-    fmt_u32(&f, stats->steps ? static_cast<uint32_t>(stats->step_cost_sum / stats->steps) : 0);
+    fmt_u32(&f, stats->steps != 0 ? static_cast<uint32_t>(stats->step_cost_sum / stats->steps) : 0);
     hal_log(line);
 }

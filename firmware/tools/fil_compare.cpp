@@ -7,10 +7,11 @@
 // Exit 0 if the logs agree (same rows, same k), 1 if not, 2 on bad usage or unreadable logs.
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iomanip>
+#include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -23,7 +24,7 @@ struct Row {
 };
 
 float from_bits(uint32_t b) {
-    float v;
+    float v = 0;
     std::memcpy(&v, &b, sizeof v);
     return v;
 }
@@ -48,50 +49,84 @@ bool read_rows(const char *path, std::vector<Row> &rows) {
     return true;
 }
 
-}  // namespace
+/// What the command line asks for: bit identity, or a tolerance on x.
+struct Criterion {
+    bool exact = false;
+    double tolerance = 0.0;  ///< [rad, rad/s] with exact false
+};
 
-int main(int argc, char **argv) {
-    if (argc < 4) {
-        std::fprintf(stderr, "usage: fil_compare HOST.log TARGET.log --exact | --tolerance TOL\n");
-        return 2;
+/// false on a bad command line.
+bool parse_criterion(int argc, char **argv, Criterion &c) {
+    if (argc < 4) return false;
+    const std::string mode = argv[3];
+    if (mode == "--exact") {
+        c.exact = true;
+        return true;
     }
-    const bool exact = std::strcmp(argv[3], "--exact") == 0;
-    const double tolerance = (!exact && argc >= 5) ? std::atof(argv[4]) : 0.0;
-    if (!exact && (std::strcmp(argv[3], "--tolerance") != 0 || argc < 5 || !(tolerance > 0))) {
-        std::fprintf(stderr, "fil_compare: need --exact or --tolerance TOL > 0\n");
-        return 2;
-    }
-    std::vector<Row> host, target;
-    if (!read_rows(argv[1], host) || !read_rows(argv[2], target)) {
-        std::fprintf(stderr, "fil_compare: cannot read the row lines of %s or %s\n", argv[1], argv[2]);
-        return 2;
-    }
-    if (host.empty() || host.size() != target.size()) {
-        std::printf("fil_compare: %zu host rows, %zu target rows\n", host.size(), target.size());
-        return 1;
-    }
+    if (mode != "--tolerance" || argc < 5) return false;
+    char *end = nullptr;
+    c.tolerance = std::strtod(argv[4], &end);
+    return end != argv[4] && *end == '\0' && c.tolerance > 0;
+}
+
+/// The comparison of two logs of equal length, row by row.
+struct Comparison {
     double worst_x = 0, worst_u = 0;
-    size_t identical = 0, first_bad = host.size();
-    for (size_t i = 0; i < host.size(); ++i) {
+    std::size_t identical = 0;
+    std::size_t first_bad;     ///< rows.size() when every row passes
+    std::size_t k_mismatch;    ///< the first row whose k differs; rows.size() if none
+};
+
+Comparison compare(const std::vector<Row> &host, const std::vector<Row> &target, const Criterion &c) {
+    Comparison r{0, 0, 0, host.size(), host.size()};
+    for (std::size_t i = 0; i < host.size(); ++i) {
         if (host[i].k != target[i].k) {
-            std::printf("fil_compare: row %zu is k=%lu on the host, k=%lu on the target\n", i, host[i].k, target[i].k);
-            return 1;
+            r.k_mismatch = i;
+            return r;
         }
         bool same = true;
         for (int j = 0; j < 9; ++j) {
             same &= host[i].bits[j] == target[i].bits[j];
             const double d = std::fabs(static_cast<double>(from_bits(host[i].bits[j])) -
                                        static_cast<double>(from_bits(target[i].bits[j])));
-            (j < 6 ? worst_x : worst_u) = std::fmax(j < 6 ? worst_x : worst_u, d);
+            double &worst = j < 6 ? r.worst_x : r.worst_u;
+            worst = std::fmax(worst, d);
         }
-        identical += same ? 1 : 0;
-        const bool ok = exact ? same : worst_x <= tolerance;
-        if (!ok && first_bad == host.size()) first_bad = i;
+        r.identical += same ? 1 : 0;
+        const bool ok = c.exact ? same : r.worst_x <= c.tolerance;
+        if (!ok && r.first_bad == host.size()) r.first_bad = i;
     }
-    std::printf("fil_compare: %zu rows, %zu bit-identical, max |dx| %.3g, max |du| %.3g (%s)\n", host.size(), identical,
-                worst_x, worst_u, exact ? "exact required" : "tolerance on x");
-    if (first_bad != host.size()) {
-        std::printf("fil_compare: FAILED from row k=%lu\n", host[first_bad].k);
+    return r;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+    Criterion criterion;
+    if (!parse_criterion(argc, argv, criterion)) {
+        std::cerr << "usage: fil_compare HOST.log TARGET.log --exact | --tolerance TOL (TOL > 0)\n";
+        return 2;
+    }
+    std::vector<Row> host, target;
+    if (!read_rows(argv[1], host) || !read_rows(argv[2], target)) {
+        std::cerr << "fil_compare: cannot read the row lines of " << argv[1] << " or " << argv[2] << "\n";
+        return 2;
+    }
+    if (host.empty() || host.size() != target.size()) {
+        std::cout << "fil_compare: " << host.size() << " host rows, " << target.size() << " target rows\n";
+        return 1;
+    }
+    const Comparison r = compare(host, target, criterion);
+    if (r.k_mismatch != host.size()) {
+        std::cout << "fil_compare: row " << r.k_mismatch << " is k=" << host[r.k_mismatch].k << " on the host, k="
+                  << target[r.k_mismatch].k << " on the target\n";
+        return 1;
+    }
+    std::cout << std::setprecision(3) << "fil_compare: " << host.size() << " rows, " << r.identical
+              << " bit-identical, max |dx| " << r.worst_x << ", max |du| " << r.worst_u << " ("
+              << (criterion.exact ? "exact required" : "tolerance on x") << ")\n";
+    if (r.first_bad != host.size()) {
+        std::cout << "fil_compare: FAILED from row k=" << host[r.first_bad].k << "\n";
         return 1;
     }
     return 0;

@@ -5,6 +5,8 @@
 
 #include "dpc/dpc.h"
 
+/* Its members exist only for offsetof below: never read, by design. */
+/* cppcheck-suppress unusedStructMember */
 struct dpc_alignment_probe { char before; dpc_t controller; };
 
 const unsigned char dpc_sizeof_dpc_t[sizeof(dpc_t)] = {0};

@@ -16,12 +16,13 @@ uint32_t hal_cycle_counter(void) {
 const char *hal_cycle_unit(void) { return "ns"; }
 
 void hal_log(const char *line) {
-    std::fputs(line, stdout);
-    std::fputc('\n', stdout);
+    // A log line that cannot be written has nowhere else to go: the loop goes on.
+    (void)std::fputs(line, stdout);
+    (void)std::fputc('\n', stdout);
 }
 
 void hal_exit(int status) {
-    std::fflush(stdout);
+    (void)std::fflush(stdout);
     std::exit(status);
 }
 

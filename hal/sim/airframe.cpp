@@ -20,7 +20,10 @@ struct Airframe {
     bool ready = false;
 };
 
-Airframe g_airframe;
+// The simulated airframe is the HAL's device state: static, as a board's peripherals are.
+// Its construction cannot throw on the target (built without exceptions); on the host,
+// running out of memory before main() may end the run.
+Airframe g_airframe;  // NOLINT(cert-err58-cpp)
 
 }  // namespace
 

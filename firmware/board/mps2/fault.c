@@ -52,7 +52,7 @@ static int frame_readable(const uint32_t *frame)
 
 void board_exception_report(const uint32_t *frame, uint32_t exc_return)
 {
-    uint32_t ipsr;
+    uint32_t ipsr = 0u;
     __asm__ volatile("mrs %0, ipsr" : "=r"(ipsr));
     const uint32_t number = ipsr & 0x1FFu;
     const uint32_t cfsr = CM_SCB_CFSR;

@@ -37,6 +37,8 @@ void Reset_Handler(void)
     board_stack_paint();
 
     for (uint32_t *src = __data_load, *dst = __data_start; dst < __data_end;) *dst++ = *src++;
+    /* The bounds are the linker script's, of one region: comparable by construction. */
+    /* cppcheck-suppress comparePointers */
     for (uint32_t *dst = __bss_start; dst < __bss_end;) *dst++ = 0u;
 
     hal_mps2_cycle_counter_start();

@@ -14,7 +14,7 @@ extern uint32_t __stack_bottom[], __stack_top[];
 
 __attribute__((noinline)) void board_stack_paint(void)
 {
-    uintptr_t sp;
+    uintptr_t sp = 0u;
     __asm__ volatile("mov %0, sp" : "=r"(sp));
     /* Only below our own frame; volatile so the loop stays a loop (no memset). */
     for (volatile uint32_t *p = __stack_bottom; (uintptr_t)p < sp; ++p) *p = BOARD_STACK_PATTERN;
@@ -23,6 +23,8 @@ __attribute__((noinline)) void board_stack_paint(void)
 uint32_t board_stack_high_water_bytes(void)
 {
     const volatile uint32_t *p = __stack_bottom;
+    /* Both bound the linker script's stack region: comparable by construction. */
+    /* cppcheck-suppress comparePointers */
     while (p < __stack_top && *p == BOARD_STACK_PATTERN) ++p;
     return (uint32_t)((uintptr_t)__stack_top - (uintptr_t)p);
 }

@@ -67,7 +67,7 @@ void fmt_hex32(fmt_t *f, uint32_t v)
 /* The bits of v; memcpy is the defined way to reinterpret (compiled to one move). */
 static uint32_t f32_bits(float v)
 {
-    uint32_t bits;
+    uint32_t bits = 0u;
     memcpy(&bits, &v, sizeof bits);
     return bits;
 }

@@ -29,9 +29,9 @@ uint32_t hal_mps2_systick_ticks(void)
      * ran in between; if a wrap is pending but not yet handled (QEMU delivers interrupts
      * only between translation blocks; or interrupts are masked), count it ourselves and
      * re-read the counter so that it is surely a post-wrap value. */
-    uint32_t wraps;
-    uint32_t value;
-    uint32_t pending;
+    uint32_t wraps = 0u;
+    uint32_t value = 0u;
+    uint32_t pending = 0u;
     do {
         wraps = s_wraps;
         value = CM_SYST_CVR;

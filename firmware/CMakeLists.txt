@@ -107,6 +107,17 @@ mps2_add_qemu_test(fc_fault_nan_state fc_fault_nan_state STATUS 5
                    REGEX "rejected k=500 status=-15 [(]state x[(]k[)] holds a NaN or Inf; step rejected[)].*steps 1000 rejected 1 first_status -15 at 500"
                    TIMEOUT 60)
 
+# A design of one's own (README "Your own helicopter"): -DDPC_DESIGN_HEADER=design.h, a header
+# dpc_design wrote, builds fc_design, the paper scenario flown with that configuration.
+set(DPC_DESIGN_HEADER "" CACHE FILEPATH "Header written by dpc_design --header: builds the fc_design image and its QEMU test")
+if(DPC_DESIGN_HEADER)
+  if(NOT EXISTS "${DPC_DESIGN_HEADER}")
+    message(FATAL_ERROR "DPC_DESIGN_HEADER: no such file '${DPC_DESIGN_HEADER}'")
+  endif()
+  fc_add_scenario_image(fc_design LIBRARIES ${fc_default_stack} DEFINITIONS "FC_DESIGN_HEADER=\"${DPC_DESIGN_HEADER}\"")
+  mps2_add_qemu_test(fc_design fc_design REGEX "steps 10000 rejected 0" TIMEOUT 120)
+endif()
+
 # The VFP (VLDM) horizon kernel computes the bits of the portable one.
 mps2_add_image(kernel_check SOURCES app/kernel_check_main.cpp LIBRARIES dpc::core hal::fmt)
 mps2_add_qemu_test(kernel_check kernel_check REGEX "kernel_check: runs 1300 mismatches 0" TIMEOUT 60)

@@ -70,8 +70,14 @@ add_executable(dpc_design_tests
   test_design_gains.cpp
   test_design_margins.cpp
   test_design_search.cpp
-  test_design_robust.cpp)
+  test_design_robust.cpp
+  test_design_file.cpp)
 target_include_directories(dpc_design_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dpc_design_tests PRIVATE dpc_designlib doctest::doctest)
+target_compile_definitions(dpc_design_tests PRIVATE DPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                    DPC_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+target_link_libraries(dpc_design_tests PRIVATE dpc_designlib dpc_design_tool doctest::doctest)
 dpc_set_warnings(dpc_design_tests)
 add_test(NAME design COMMAND dpc_design_tests)
+
+# The dpc_design command: its outputs and its exit statuses.
+include(${CMAKE_CURRENT_SOURCE_DIR}/design_cli/design_cli_tests.cmake)

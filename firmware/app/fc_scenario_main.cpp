@@ -2,7 +2,9 @@
 // program (hal/host, options from the command line) and the target image (hal/mps2,
 // options fixed at build time by the FC_* definitions below). The study (sim/paper_study.hpp)
 // is the one source of the controller's configuration, the simulated airframe and the
-// reference; the options override its mode, length and plant kind.
+// reference; the options override its mode, length and plant kind. Built with
+// FC_DESIGN_HEADER (a header dpc_design wrote), the controller is that header's
+// configuration instead, flying the study's airframe and reference.
 #include <cstdlib>
 #include <cstring>
 
@@ -13,6 +15,9 @@
 #include "hal_sim/airframe.hpp"
 #include "sim/paper_study.hpp"
 #include "sim/study_controller.hpp"
+#if defined(FC_DESIGN_HEADER)
+#include FC_DESIGN_HEADER
+#endif
 
 #ifndef FC_MODE
 #define FC_MODE DPC_MODE_PROPOSED
@@ -124,8 +129,14 @@ int main(int argc, char **argv) {
     g_study.steps = static_cast<long>(s.steps);
     dpc_config_t cfg;
     uint16_t lead = 0;
-    if (!dpc::ok(dpc::sim::study_controller_config(g_study, cfg)) ||
-        dpc_reference_lead(cfg.mode, cfg.delay_steps, &lead) != DPC_OK) {
+    if (!dpc::ok(dpc::sim::study_controller_config(g_study, cfg))) {
+        hal_log("the study's controller configuration is invalid");
+        return kExitBadSetup;
+    }
+#if defined(FC_DESIGN_HEADER)
+    cfg = dpc_design_config;
+#endif
+    if (dpc_reference_lead(cfg.mode, cfg.delay_steps, &lead) != DPC_OK) {
         hal_log("the study's controller configuration is invalid");
         return kExitBadSetup;
     }

@@ -33,6 +33,18 @@ std::string read_study_file(const std::string &path, LoadedStudy &out);
 std::string read_study_json(const std::string &text, const std::string &source, const std::string &base_dir,
                             LoadedStudy &out);
 
+/// A study file that carries one more top-level section for another tool (a design file's
+/// "design"): the study is read exactly as by read_study_json, and the section, left out of
+/// it, is handed back as JSON text in `section_json` ("" when the file has none). The
+/// section's own keys are the caller's to check.
+std::string read_study_json_with_section(const std::string &text, const std::string &source,
+                                        const std::string &base_dir, const std::string &section, LoadedStudy &out,
+                                        std::string &section_json);
+
+/// The same from a file (CSV paths relative to its folder).
+std::string read_study_file_with_section(const std::string &path, const std::string &section, LoadedStudy &out,
+                                         std::string &section_json);
+
 /// The study as a complete study file (every key written), which read_study_json reads
 /// back to the same bits. Table signals are written as their CSV paths.
 std::string study_to_json(const LoadedStudy &s);

@@ -1,0 +1,31 @@
+// What dpc_design tells: the text report on stdout (gains and how they were made, poles,
+// the exact margins of every mode, tracking) and the margins as JSON for other tools,
+// with exactly the keys margins.<mode>.{delay_samples, delay_fraction, plant_mass_kg,
+// input_gain, spectral_radius} (mode names as dpc_sim spells them; an interval is
+// [lo, hi], [null, null] when the nominal loop is unstable).
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "design_build.hpp"
+#include "design_file.hpp"
+#include "margins.hpp"
+
+namespace dpc::design {
+
+/// [deg] last-60 % RMS of the file's own study run with the design, per axis, as dpc_sim
+/// computes it (float through libdpc); diverged if the run stopped or grew past 180 deg.
+struct StudyTracking {
+    std::array<double, 3> rms_deg{};
+    bool diverged = false;
+};
+
+StudyTracking study_tracking(const DesignFile &f);
+
+std::string text_report(const DesignFile &f, const BuiltDesign &built, const Margins &margins,
+                        const StudyTracking &tracking);
+
+std::string margins_json(const Margins &margins);
+
+}  // namespace dpc::design

@@ -1,0 +1,88 @@
+# dpc_design DESIGN --header --study --report, then: the report JSON has exactly the keys
+# margins.<mode>.{delay_samples, delay_fraction, plant_mass_kg, input_gain, spectral_radius};
+# the header compiles as C99 (-pedantic -Werror) into a program linked with libdpc whose
+# dpc_init accepts it (for the paper design: dpc_config_paper's fields bit for bit); the
+# study file runs in dpc_sim --config.
+# Variables: DESIGN_EXE, SIM_EXE, DESIGN, WORK, CC, CXX, LIBDPC, INCLUDES (|-separated), CHECK_C,
+# PAPER (ON: compare with dpc_config_paper).
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+execute_process(COMMAND "${DESIGN_EXE}" "${DESIGN}" --header "${WORK}/design.h" --study "${WORK}/study.json"
+                        --report "${WORK}/report.json"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "dpc_design exit ${rc}: ${err}")
+endif()
+
+# The report's keys, exactly.
+file(READ "${WORK}/report.json" report)
+string(JSON top LENGTH "${report}")
+string(JSON top_key MEMBER "${report}" 0)
+if(NOT top EQUAL 1 OR NOT top_key STREQUAL "margins")
+  message(FATAL_ERROR "report: expected exactly one top-level key 'margins'")
+endif()
+set(expected_modes proposed dob-hold corrected classic none)
+set(expected_keys delay_samples delay_fraction plant_mass_kg input_gain spectral_radius)
+string(JSON n_modes LENGTH "${report}" margins)
+list(LENGTH expected_modes n_expected)
+if(NOT n_modes EQUAL n_expected)
+  message(FATAL_ERROR "report: expected ${n_expected} modes, got ${n_modes}")
+endif()
+foreach(mode IN LISTS expected_modes)
+  string(JSON n_keys ERROR_VARIABLE missing LENGTH "${report}" margins ${mode})
+  if(missing)
+    message(FATAL_ERROR "report: no margins.${mode}")
+  endif()
+  if(NOT n_keys EQUAL 5)
+    message(FATAL_ERROR "report: margins.${mode} has ${n_keys} keys, expected 5")
+  endif()
+  foreach(key IN LISTS expected_keys)
+    string(JSON type ERROR_VARIABLE missing TYPE "${report}" margins ${mode} ${key})
+    if(missing)
+      message(FATAL_ERROR "report: no margins.${mode}.${key}")
+    endif()
+    if(key STREQUAL "spectral_radius")
+      set(want NUMBER)
+    else()
+      set(want ARRAY)
+      string(JSON len LENGTH "${report}" margins ${mode} ${key})
+      if(NOT len EQUAL 2)
+        message(FATAL_ERROR "report: margins.${mode}.${key} is not [lo, hi]")
+      endif()
+    endif()
+    if(NOT type STREQUAL want)
+      message(FATAL_ERROR "report: margins.${mode}.${key} is ${type}, expected ${want}")
+    endif()
+  endforeach()
+endforeach()
+
+# The header: C99, pedantic, warnings as errors, linked with libdpc, accepted by dpc_init.
+string(REPLACE "|" ";" includes "${INCLUDES}")
+set(flags -std=c99 -pedantic -Wall -Wextra -Werror "-I${WORK}")
+foreach(dir IN LISTS includes)
+  list(APPEND flags "-I${dir}")
+endforeach()
+execute_process(COMMAND "${CC}" ${flags} -c "${CHECK_C}" -o "${WORK}/header_accepted.o"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the header does not compile as C99: ${out}${err}")
+endif()
+execute_process(COMMAND "${CXX}" "${WORK}/header_accepted.o" "${LIBDPC}" -o "${WORK}/header_accepted"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "link with libdpc failed: ${out}${err}")
+endif()
+if(PAPER)
+  set(paper_arg paper)
+endif()
+execute_process(COMMAND "${WORK}/header_accepted" ${paper_arg} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the header's configuration: ${out}${err}")
+endif()
+
+# The study file runs in dpc_sim.
+execute_process(COMMAND "${SIM_EXE}" --config "${WORK}/study.json" --steps 500 --no-plots --out "${WORK}/sim"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${WORK}/sim/summary.json")
+  message(FATAL_ERROR "dpc_sim --config on the written study: exit ${rc}: ${err}")
+endif()

@@ -1,0 +1,38 @@
+# dpc_design as a user runs it: the shipped designs' outputs (report keys, the header in C99
+# accepted by dpc_init, the study file in dpc_sim) and the exit statuses of bad input.
+set(DPC_DESIGNS ${PROJECT_SOURCE_DIR}/sim_host/design/designs)
+set(_dpc_includes "${PROJECT_SOURCE_DIR}/core/include|${PROJECT_BINARY_DIR}/core/generated")
+
+function(dpc_design_outputs_test name design paper)
+  add_test(NAME design_outputs_${name}
+    COMMAND ${CMAKE_COMMAND} -DDESIGN_EXE=$<TARGET_FILE:dpc_design> -DSIM_EXE=$<TARGET_FILE:dpc_sim>
+            -DDESIGN=${design} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/design_outputs/${name}
+            -DCC=${CMAKE_C_COMPILER} -DCXX=${CMAKE_CXX_COMPILER} -DLIBDPC=$<TARGET_FILE:dpc>
+            "-DINCLUDES=${_dpc_includes}" -DCHECK_C=${CMAKE_CURRENT_LIST_DIR}/header_accepted.c -DPAPER=${paper}
+            -P ${CMAKE_CURRENT_LIST_DIR}/check_design_outputs.cmake)
+  set_tests_properties(design_outputs_${name} PROPERTIES TIMEOUT 600)
+endfunction()
+dpc_design_outputs_test(paper ${DPC_DESIGNS}/paper.json ON)
+dpc_design_outputs_test(lqr ${DPC_DESIGNS}/lqr.json OFF)
+dpc_design_outputs_test(robust ${DPC_DESIGNS}/robust.json OFF)
+
+function(dpc_design_cli_test name expected_rc)
+  add_test(NAME design_cli_${name}
+    COMMAND ${CMAKE_COMMAND} -DEXPECTED_RC=${expected_rc} -DOUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/design_cli/${name}
+            "-DARGS=${ARGN}" -DEXE=$<TARGET_FILE:dpc_design> -P ${DPC_CLI_CHECK})
+endfunction()
+dpc_design_cli_test(help 0 --help)
+dpc_design_cli_test(no_design_file 2 --robust)
+dpc_design_cli_test(unknown_option 2 ${DPC_DESIGNS}/paper.json --frobnicate)
+set_tests_properties(design_cli_unknown_option PROPERTIES ENVIRONMENT "EXPECT_STDERR=--frobnicate: unknown option")
+dpc_design_cli_test(missing_file 3 ${CMAKE_CURRENT_LIST_DIR}/no_such_design.json)
+set_tests_properties(design_cli_missing_file PROPERTIES ENVIRONMENT "EXPECT_STDERR=no_such_design.json: cannot read")
+dpc_design_cli_test(unknown_key 3 ${CMAKE_CURRENT_LIST_DIR}/bad_unknown_key.json)
+set_tests_properties(design_cli_unknown_key PROPERTIES
+  ENVIRONMENT "EXPECT_STDERR=bad_unknown_key.json: design.required_margins.delay: unknown key")
+dpc_design_cli_test(order_too_high 4 ${CMAKE_CURRENT_LIST_DIR}/bad_order.json)
+set_tests_properties(design_cli_order_too_high PROPERTIES
+  ENVIRONMENT "EXPECT_STDERR=bad_order.json: controller.predictor_order: ")
+dpc_design_cli_test(unwritable_report 5 ${DPC_DESIGNS}/paper.json --report /nonexistent-dir/report.json)
+set_tests_properties(design_cli_unwritable_report PROPERTIES TIMEOUT 600
+  ENVIRONMENT "EXPECT_STDERR=/nonexistent-dir/report.json: cannot write")

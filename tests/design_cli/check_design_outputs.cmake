@@ -3,11 +3,14 @@
 # the header compiles as C99 (-pedantic -Werror) into a program linked with libdpc whose
 # dpc_init accepts it (for the paper design: dpc_config_paper's fields bit for bit); the
 # study file runs in dpc_sim --config.
+# With REQUIRED = "dlo|dhi|mlo|mhi|glo|ghi", the proposed mode's reported margins must cover
+# those delay offsets (fractional), masses and input gains.
 # Variables: DESIGN_EXE, SIM_EXE, DESIGN, WORK, CC, CXX, LIBDPC, INCLUDES (|-separated), CHECK_C,
-# PAPER (ON: compare with dpc_config_paper).
+# PAPER (ON: compare with dpc_config_paper), EXTRA_ARGS (|-separated, e.g. --robust), REQUIRED.
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
-execute_process(COMMAND "${DESIGN_EXE}" "${DESIGN}" --header "${WORK}/design.h" --study "${WORK}/study.json"
+string(REPLACE "|" ";" extra_args "${EXTRA_ARGS}")
+execute_process(COMMAND "${DESIGN_EXE}" "${DESIGN}" ${extra_args} --header "${WORK}/design.h" --study "${WORK}/study.json"
                         --report "${WORK}/report.json"
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
@@ -55,6 +58,28 @@ foreach(mode IN LISTS expected_modes)
     endif()
   endforeach()
 endforeach()
+
+# The required margins, from the report.
+if(REQUIRED)
+  string(REPLACE "|" ";" required "${REQUIRED}")
+  list(GET required 0 dlo)
+  list(GET required 1 dhi)
+  list(GET required 2 mlo)
+  list(GET required 3 mhi)
+  list(GET required 4 glo)
+  list(GET required 5 ghi)
+  foreach(check "delay_fraction|${dlo}|${dhi}" "plant_mass_kg|${mlo}|${mhi}" "input_gain|${glo}|${ghi}")
+    string(REPLACE "|" ";" check "${check}")
+    list(GET check 0 key)
+    list(GET check 1 want_lo)
+    list(GET check 2 want_hi)
+    string(JSON lo GET "${report}" margins proposed ${key} 0)
+    string(JSON hi GET "${report}" margins proposed ${key} 1)
+    if(lo STREQUAL "null" OR NOT lo LESS_EQUAL want_lo OR NOT hi GREATER_EQUAL want_hi)
+      message(FATAL_ERROR "margins.proposed.${key} = [${lo}, ${hi}] does not cover [${want_lo}, ${want_hi}]")
+    endif()
+  endforeach()
+endif()
 
 # The header: C99, pedantic, warnings as errors, linked with libdpc, accepted by dpc_init.
 string(REPLACE "|" ";" includes "${INCLUDES}")

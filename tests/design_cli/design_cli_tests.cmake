@@ -3,18 +3,25 @@
 set(DPC_DESIGNS ${PROJECT_SOURCE_DIR}/sim_host/design/designs)
 set(_dpc_includes "${PROJECT_SOURCE_DIR}/core/include|${PROJECT_BINARY_DIR}/core/generated")
 
+# dpc_design_outputs_test(name design paper [EXTRA_ARGS a|b] [REQUIRED dlo|dhi|mlo|mhi|glo|ghi])
 function(dpc_design_outputs_test name design paper)
+  cmake_parse_arguments(PARSE_ARGV 3 arg "" "EXTRA_ARGS;REQUIRED" "")
   add_test(NAME design_outputs_${name}
     COMMAND ${CMAKE_COMMAND} -DDESIGN_EXE=$<TARGET_FILE:dpc_design> -DSIM_EXE=$<TARGET_FILE:dpc_sim>
             -DDESIGN=${design} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/design_outputs/${name}
             -DCC=${CMAKE_C_COMPILER} -DCXX=${CMAKE_CXX_COMPILER} -DLIBDPC=$<TARGET_FILE:dpc>
             "-DINCLUDES=${_dpc_includes}" -DCHECK_C=${CMAKE_CURRENT_LIST_DIR}/header_accepted.c -DPAPER=${paper}
+            "-DEXTRA_ARGS=${arg_EXTRA_ARGS}" "-DREQUIRED=${arg_REQUIRED}"
             -P ${CMAKE_CURRENT_LIST_DIR}/check_design_outputs.cmake)
   set_tests_properties(design_outputs_${name} PROPERTIES TIMEOUT 600)
 endfunction()
 dpc_design_outputs_test(paper ${DPC_DESIGNS}/paper.json ON)
 dpc_design_outputs_test(lqr ${DPC_DESIGNS}/lqr.json OFF)
-dpc_design_outputs_test(robust ${DPC_DESIGNS}/robust.json OFF)
+# The shipped robust design meets the issue's targets by the report's exact margins.
+dpc_design_outputs_test(robust ${DPC_DESIGNS}/robust.json OFF REQUIRED "-2|2|8|15|0.5|2")
+# --robust end to end, on a small search whose requirement the search's seed design meets.
+dpc_design_outputs_test(robust_search_quick ${CMAKE_CURRENT_LIST_DIR}/robust_quick.json OFF EXTRA_ARGS "--robust"
+                        REQUIRED "-2|2|8|15|0.5|1.5")
 
 function(dpc_design_cli_test name expected_rc)
   add_test(NAME design_cli_${name}

@@ -115,7 +115,7 @@ if(DPC_DESIGN_HEADER)
     message(FATAL_ERROR "DPC_DESIGN_HEADER: no such file '${DPC_DESIGN_HEADER}'")
   endif()
   fc_add_scenario_image(fc_design LIBRARIES ${fc_default_stack} DEFINITIONS "FC_DESIGN_HEADER=\"${DPC_DESIGN_HEADER}\"")
-  mps2_add_qemu_test(fc_design fc_design REGEX "steps 10000 rejected 0" TIMEOUT 120)
+  mps2_add_qemu_test(fc_design fc_design REGEX "controller: dpc_design_config of .*steps 10000 rejected 0" TIMEOUT 120)
 endif()
 
 # The VFP (VLDM) horizon kernel computes the bits of the portable one.

@@ -135,6 +135,7 @@ int main(int argc, char **argv) {
     }
 #if defined(FC_DESIGN_HEADER)
     cfg = dpc_design_config;
+    hal_log("controller: dpc_design_config of " FC_DESIGN_HEADER);
 #endif
     if (dpc_reference_lead(cfg.mode, cfg.delay_steps, &lead) != DPC_OK) {
         hal_log("the study's controller configuration is invalid");

@@ -15,6 +15,7 @@ struct BuiltDesign {
     Design design;               ///< the configuration in double (study_controller_params)
     RiccatiSolution riccati;     ///< when K came from LQR
     RiccatiSolution riccati_check;  ///< Newton's iteration from the doubling K: a second method
+    bool from_robust_search = false;  ///< K, L, predictor and filter are the robust search's choice
 };
 
 /// Fills f.study.controller.K / L as the design section asks, then derives and checks the

@@ -56,6 +56,8 @@ std::string eigenvalues_text(const Eigen::MatrixXd &m) {
 }
 
 std::string gain_method(const DesignFile &f, const BuiltDesign &b) {
+    if (b.from_robust_search)
+        return "K, L, the predictor and the filter: the robust search's best design (above), from the file's K rows\n";
     if (!f.lqr) return "K as given (controller.K)\n";
     const RiccatiSolution &r = b.riccati, &n = b.riccati_check;
     std::string s = "K by discrete LQR (design.lqr): DARE solved by structure-preserving doubling, " +
@@ -121,7 +123,7 @@ std::string text_report(const DesignFile &f, const BuiltDesign &b, const Margins
          " samples, mode " + mode_name(d.mode) + "\n\n";
     s += "Gains\n  " + gain_method(f, b);
     s += "  K =\n" + matrix_text(d.K);
-    s += std::string("  L ") + (f.place_observer ? "placed: eig(I - L B) = design.observer_eigenvalues" : "as given (controller.L)") +
+    s += std::string("  L ") + (b.from_robust_search ? "placed: eig(I - L B) = the search's observer eigenvalues" : f.place_observer ? "placed: eig(I - L B) = design.observer_eigenvalues" : "as given (controller.L)") +
          "\n  L =\n" + matrix_text(d.L);
     s += "  predictor r = " + std::to_string(d.predictor_order) + ", omega0 = " + general(d.omega0_rad_s) +
          " rad/s (omega0 T = " + general(d.omega0_rad_s * d.sample_period_s) + "), filter pole " +

@@ -149,6 +149,7 @@ int run(const Options &o) {
             std::fprintf(stderr, "%s\n", error.c_str());
             return kNoRobustDesign;
         }
+        built.from_robust_search = true;
         error = study_design(f, built.design);
         if (!error.empty()) {
             std::fprintf(stderr, "%s\n", error.c_str());

@@ -421,7 +421,7 @@ std::string read_study_json(const std::string &text, const std::string &source, 
 std::string read_study_file_with_section(const std::string &path, const std::string &section, LoadedStudy &out,
                                          std::string &section_json) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) return path + ": cannot read the file (" + std::strerror(errno) + ")";
+    if (!in) return path + ": cannot read the study file (" + std::strerror(errno) + ")";
     std::stringstream text;
     text << in.rdbuf();
     return read_study_json_with_section(text.str(), path, fs::path(path).parent_path().string(), section, out,
@@ -429,11 +429,8 @@ std::string read_study_file_with_section(const std::string &path, const std::str
 }
 
 std::string read_study_file(const std::string &path, LoadedStudy &out) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return path + ": cannot read the study file (" + std::strerror(errno) + ")";
-    std::stringstream text;
-    text << in.rdbuf();
-    return read_study_json(text.str(), path, fs::path(path).parent_path().string(), out);
+    std::string no_section;
+    return read_study_file_with_section(path, "", out, no_section);
 }
 
 namespace {

@@ -123,8 +123,10 @@ std::string text_report(const DesignFile &f, const BuiltDesign &b, const Margins
          " samples, mode " + mode_name(d.mode) + "\n\n";
     s += "Gains\n  " + gain_method(f, b);
     s += "  K =\n" + matrix_text(d.K);
-    s += std::string("  L ") + (b.from_robust_search ? "placed: eig(I - L B) = the search's observer eigenvalues" : f.place_observer ? "placed: eig(I - L B) = design.observer_eigenvalues" : "as given (controller.L)") +
-         "\n  L =\n" + matrix_text(d.L);
+    const char *observer = b.from_robust_search ? "placed: eig(I - L B) = the search's observer eigenvalues"
+                           : f.place_observer   ? "placed: eig(I - L B) = design.observer_eigenvalues"
+                                                : "as given (controller.L)";
+    s += std::string("  L ") + observer + "\n  L =\n" + matrix_text(d.L);
     s += "  predictor r = " + std::to_string(d.predictor_order) + ", omega0 = " + general(d.omega0_rad_s) +
          " rad/s (omega0 T = " + general(d.omega0_rad_s * d.sample_period_s) + "), filter pole " +
          general(d.filter_pole) + "\n\n";

@@ -14,6 +14,7 @@
 #include "design_file.hpp"
 #include "dpc/paper_config.hpp"
 #include "riccati.hpp"
+#include "robust_search.hpp"
 #include "support/paper_fixture.hpp"
 
 using namespace dpc;
@@ -136,4 +137,24 @@ TEST_CASE("design-file mistakes are refused with a message naming the file and t
         CHECK(e.find(c.expected) != std::string::npos);  // the key and what was expected
         CHECK(e.find('\n') == std::string::npos);
     }
+}
+
+TEST_CASE("robust.json is the robust search's design that test_design_robust.cpp simulates at the edges") {
+    const dd::BuiltDesign b = built_from(kDesigns + "robust.json");
+    dd::DesignChoice c;  // the same rounded choice as test_design_robust.cpp
+    c.k_scale = {{1.0264, 1.1313, 3.4581}};
+    c.observer_eigenvalue = {{0.98015, 0.99674, 0.98224}};
+    c.omega0_rad_s = 0.3296;
+    c.predictor_order = 0;
+    c.filter_pole = 0.99062;
+    ParamsD searched;
+    REQUIRE(dd::design_from_choice(paper_params(), c, searched) == "");
+    CHECK((b.design.K - searched.K).cwiseAbs().maxCoeff() <= 1e-15);  // K's rows written as decimal products
+    CHECK(b.design.L == searched.L);
+    CHECK(b.design.A == searched.A);
+    CHECK(b.design.B == searched.B);
+    CHECK(b.design.predictor_order == searched.predictor_order);
+    CHECK(b.design.omega0_rad_s == searched.omega0_rad_s);
+    CHECK(b.design.filter_pole == searched.filter_pole);
+    CHECK(b.design.mode == searched.mode);
 }

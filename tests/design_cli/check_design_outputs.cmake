@@ -6,7 +6,8 @@
 # With REQUIRED = "dlo|dhi|mlo|mhi|glo|ghi", the proposed mode's reported margins must cover
 # those delay offsets (fractional), masses and input gains.
 # Variables: DESIGN_EXE, SIM_EXE, DESIGN, WORK, CC, CXX, LIBDPC, INCLUDES (|-separated), CHECK_C,
-# PAPER (ON: compare with dpc_config_paper), EXTRA_ARGS (|-separated, e.g. --robust), REQUIRED.
+# PAPER (ON: compare with dpc_config_paper), EXTRA_ARGS (|-separated, e.g. --robust), REQUIRED,
+# CFLAGS and LDFLAGS (the build's own, e.g. a sanitizer's, which libdpc was compiled with).
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 string(REPLACE "|" ";" extra_args "${EXTRA_ARGS}")
@@ -83,7 +84,9 @@ endif()
 
 # The header: C99, pedantic, warnings as errors, linked with libdpc, accepted by dpc_init.
 string(REPLACE "|" ";" includes "${INCLUDES}")
-set(flags -std=c99 -pedantic -Wall -Wextra -Werror "-I${WORK}")
+separate_arguments(build_cflags UNIX_COMMAND "${CFLAGS}")
+separate_arguments(build_ldflags UNIX_COMMAND "${LDFLAGS}")
+set(flags ${build_cflags} -std=c99 -pedantic -Wall -Wextra -Werror "-I${WORK}")
 foreach(dir IN LISTS includes)
   list(APPEND flags "-I${dir}")
 endforeach()
@@ -92,7 +95,7 @@ execute_process(COMMAND "${CC}" ${flags} -c "${CHECK_C}" -o "${WORK}/header_acce
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the header does not compile as C99: ${out}${err}")
 endif()
-execute_process(COMMAND "${CXX}" "${WORK}/header_accepted.o" "${LIBDPC}" -o "${WORK}/header_accepted"
+execute_process(COMMAND "${CXX}" ${build_ldflags} "${WORK}/header_accepted.o" "${LIBDPC}" -o "${WORK}/header_accepted"
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "link with libdpc failed: ${out}${err}")

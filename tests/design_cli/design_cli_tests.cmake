@@ -12,6 +12,7 @@ function(dpc_design_outputs_test name design paper)
             -DCC=${CMAKE_C_COMPILER} -DCXX=${CMAKE_CXX_COMPILER} -DLIBDPC=$<TARGET_FILE:dpc>
             "-DINCLUDES=${_dpc_includes}" -DCHECK_C=${CMAKE_CURRENT_LIST_DIR}/header_accepted.c -DPAPER=${paper}
             "-DEXTRA_ARGS=${arg_EXTRA_ARGS}" "-DREQUIRED=${arg_REQUIRED}"
+            "-DCFLAGS=${CMAKE_C_FLAGS}" "-DLDFLAGS=${CMAKE_EXE_LINKER_FLAGS}"
             -P ${CMAKE_CURRENT_LIST_DIR}/check_design_outputs.cmake)
   set_tests_properties(design_outputs_${name} PROPERTIES TIMEOUT 600)
 endfunction()

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The project's whole test suite: host Release build (-Werror) with every test and the API
 # reference, the same under ASan/UBSan, and the Cortex-M7 and Cortex-M4 cross builds with
-# their emulated tests under QEMU; then coverage of core/, 60 s of fuzzing, the static
+# their emulated tests under QEMU; then the README's walkthrough, coverage of core/, 60 s of fuzzing, the static
 # analysis, and short runs of the robustness study and the benchmark suite, so that none of
 # them can rot.
 # Usage: tests/run-all.sh [preset ...]  (default: all four presets and everything after them)
@@ -25,6 +25,8 @@ for preset in "${presets[@]}"; do
   fi
 done
 if [ $# -eq 0 ]; then
+  phase "README walkthrough, Your own helicopter (tests/walkthrough.sh)"
+  tests/walkthrough.sh
   phase "coverage of core/ (>= 95 % lines, >= 90 % branches)"
   tests/coverage.sh
   phase "fuzzing the C API, 60 s (ASan + UBSan)"

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The project's whole test suite: host Release build (-Werror) with every test and the API
 # reference, the same under ASan/UBSan, and the Cortex-M7 and Cortex-M4 cross builds with
-# their emulated tests under QEMU; then the README's walkthrough, coverage of core/, 60 s of fuzzing, the static
-# analysis, and short runs of the robustness study and the benchmark suite, so that none of
-# them can rot.
+# their emulated tests under QEMU; then the README's walkthrough, coverage of core/, 60 s
+# of fuzzing, the static analysis, and short runs of the robustness study and the
+# benchmark suite, so that none of them can rot.
 # Usage: tests/run-all.sh [preset ...]  (default: all four presets and everything after them)
 set -euo pipefail
 cd "$(dirname "$0")/.."

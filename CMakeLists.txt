@@ -14,6 +14,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 set(DPC_MAX_DELAY 64 CACHE STRING "Delay capacity of libdpc in samples (1..65535)")
 set(DPC_MAX_ORDER 4 CACHE STRING "Highest disturbance-predictor order of libdpc")
+set(DPC_HORIZON constant-time CACHE STRING "Delay-horizon sum of libdpc: constant-time (O(1) in h, no table) or direct (A^i B table)")
+set_property(CACHE DPC_HORIZON PROPERTY STRINGS constant-time direct)
 option(DPC_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(DPC_BUILD_TESTS "Build the host tests (needs doctest)" ON)
 
@@ -22,6 +24,14 @@ if(NOT DPC_MAX_DELAY MATCHES "^[0-9]+$" OR DPC_MAX_DELAY LESS 1 OR DPC_MAX_DELAY
 endif()
 if(NOT DPC_MAX_ORDER MATCHES "^[0-9]+$" OR DPC_MAX_ORDER GREATER 16)
   message(FATAL_ERROR "DPC_MAX_ORDER must be an integer in 0..16, got '${DPC_MAX_ORDER}'")
+endif()
+
+if(DPC_HORIZON STREQUAL "direct")
+  set(DPC_HORIZON_DIRECT 1)
+elseif(DPC_HORIZON STREQUAL "constant-time")
+  set(DPC_HORIZON_DIRECT 0)
+else()
+  message(FATAL_ERROR "DPC_HORIZON must be constant-time or direct, got '${DPC_HORIZON}'")
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")

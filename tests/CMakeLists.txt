@@ -22,6 +22,8 @@ add_executable(dpc_tests
   test_dropout.cpp
   test_campaign.cpp
   test_correction_filter.cpp
+  test_horizon_constant_time.cpp
+  test_split_api.cpp
   c_api_from_c.c)
 target_include_directories(dpc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(dpc_tests PRIVATE DPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -21,6 +21,8 @@ using D = Ctl::D;
 using dpc::raw_enum_value;
 using dpc::store_row_major;
 
+dpc_status_t to_c(dpc::Status s) { return static_cast<dpc_status_t>(static_cast<int>(s)); }
+
 // A word that fresh or foreign storage is unlikely to hold; set only by a successful init.
 constexpr std::uint32_t kInitializedMagic = 0x44504331u;  // "DPC1"
 
@@ -39,10 +41,76 @@ static_assert(static_cast<int>(dpc::Status::NullPointer) == DPC_ERR_NULL_POINTER
 static_assert(static_cast<int>(dpc::Status::PrecomputeOverflow) == DPC_ERR_PRECOMPUTE_OVERFLOW, "status tables disagree");
 static_assert(static_cast<int>(dpc::Status::MisalignedStorage) == DPC_ERR_MISALIGNED, "status tables disagree");
 static_assert(static_cast<int>(dpc::Status::BadFilterPole) == DPC_ERR_FILTER_POLE, "status tables disagree");
+static_assert(static_cast<int>(dpc::Status::HorizonAmplification) == DPC_ERR_HORIZON_AMPLIFICATION, "status tables disagree");
 static_assert(static_cast<int>(dpc::Status::DropoutLimit) == DPC_ERR_DROPOUT_LIMIT, "status tables disagree");
 static_assert(static_cast<int>(dpc::Mode::None) == DPC_MODE_NONE, "mode tables disagree");
 
 static_assert(alignof(Storage) <= DPC_STORAGE_ALIGNMENT, "the alignment check is weaker than the controller needs");
+
+// The split API's two objects, each with its own word: a constants object is usable once
+// dpc_constants_init succeeded on it, a state once dpc_state_reset did.
+constexpr std::uint32_t kStateMagic = 0x44505353u;  // "DPSS"
+struct ConstantsStorage {
+    std::uint32_t magic;
+    Ctl::Constants constants;
+};
+struct StateStorage {
+    std::uint32_t magic;
+    Ctl::State state;
+};
+static_assert(sizeof(ConstantsStorage) <= sizeof(dpc_constants_t), "DPC_CONSTANTS_BYTES is too small");
+static_assert(sizeof(dpc_constants_t) - sizeof(ConstantsStorage) <= 256, "DPC_CONSTANTS_BYTES wastes more than 256 bytes");
+static_assert(sizeof(StateStorage) <= sizeof(dpc_state_t), "DPC_STATE_BYTES is too small");
+static_assert(sizeof(dpc_state_t) - sizeof(StateStorage) <= 256, "DPC_STATE_BYTES wastes more than 256 bytes");
+static_assert(alignof(ConstantsStorage) <= DPC_STORAGE_ALIGNMENT && alignof(StateStorage) <= DPC_STORAGE_ALIGNMENT,
+              "the alignment check is weaker than the split objects need");
+
+bool misaligned(const void *p) { return reinterpret_cast<std::uintptr_t>(p) % DPC_STORAGE_ALIGNMENT != 0; }
+
+/// The constants behind p, or why there are none (NULL, misaligned, never initialized).
+struct ConstantsLookup {
+    const Ctl::Constants *constants;
+    dpc_status_t why;
+};
+ConstantsLookup look_up(const dpc_constants_t *p) {
+    if (p == nullptr) return {nullptr, DPC_ERR_NULL_POINTER};
+    if (misaligned(p)) return {nullptr, DPC_ERR_MISALIGNED};
+    const auto *s = static_cast<const ConstantsStorage *>(static_cast<const void *>(p->opaque));
+    if (s->magic != kInitializedMagic) return {nullptr, DPC_ERR_NOT_INITIALIZED};
+    return {&s->constants, DPC_OK};
+}
+StateStorage *storage_of(dpc_state_t *p) { return static_cast<StateStorage *>(static_cast<void *>(p->opaque)); }
+const StateStorage *storage_of(const dpc_state_t *p) {
+    return static_cast<const StateStorage *>(static_cast<const void *>(p->opaque));
+}
+
+/// dpc_step's argument rules around one step call: NULL u_out, then NULL x or x_ref (the
+/// safe command), then the step on maps over the caller's arrays.
+template <typename StepFn>
+dpc_status_t checked_step(const Ctl::Constants &constants, const float x[6], const float x_ref[6], const float u_ff[3],
+                          float u_out[3], StepFn step) {
+    if (u_out == nullptr) return DPC_ERR_NULL_POINTER;
+    if (x == nullptr || x_ref == nullptr) {
+        store_row_major(Ctl::safe_command_of(constants), u_out);
+        return DPC_ERR_NULL_POINTER;
+    }
+    D::VecU ff, u;
+    if (u_ff != nullptr) ff = Eigen::Map<const D::VecU>(u_ff);
+    const dpc::Status s = step(Eigen::Map<const D::VecX>(x), Eigen::Map<const D::VecX>(x_ref),
+                               u_ff != nullptr ? &ff : nullptr, u);
+    store_row_major(u, u_out);
+    return to_c(s);
+}
+
+void store_telemetry(const Ctl::Telemetry &t, dpc_telemetry_t *out) {
+    store_row_major(t.dhat, out->dhat);
+    store_row_major(t.dpred, out->dpred);
+    store_row_major(t.chi, out->chi);
+    store_row_major(t.xp, out->xp);
+    store_row_major(t.u, out->u);
+    out->steps = t.steps;
+    out->dropouts = t.dropouts;
+}
 
 Storage *storage_of(dpc_t *self) { return static_cast<Storage *>(static_cast<void *>(self->opaque)); }
 const Storage *storage_of(const dpc_t *self) { return static_cast<const Storage *>(static_cast<const void *>(self->opaque)); }
@@ -63,8 +131,6 @@ Lookup look_up(const dpc_t *self) {
 Ctl *mutable_controller(dpc_t *self, const Lookup &found) {
     return found.controller != nullptr ? &storage_of(self)->controller : nullptr;
 }
-
-dpc_status_t to_c(dpc::Status s) { return static_cast<dpc_status_t>(static_cast<int>(s)); }
 
 dpc::HeliParams<float> heli_from(const dpc_heli_params_t &h) {
     return dpc::HeliParams<float>{h.Ixx, h.Iyy,  h.Izz,      h.Ixz,  h.K_beta,  h.I_beta,  h.gamma_beta,
@@ -164,17 +230,9 @@ dpc_status_t dpc_step(dpc_t *self, const float x[6], const float x_ref[6], const
         if (u_out != nullptr) u_out[0] = u_out[1] = u_out[2] = 0.0f;
         return found.why;
     }
-    if (u_out == nullptr) return DPC_ERR_NULL_POINTER;
-    if (x == nullptr || x_ref == nullptr) {
-        store_row_major(ctl->safe_command(), u_out);
-        return DPC_ERR_NULL_POINTER;
-    }
-    D::VecU ff, u;
-    if (u_ff != nullptr) ff = Eigen::Map<const D::VecU>(u_ff);
-    const dpc::Status s =
-        ctl->step(Eigen::Map<const D::VecX>(x), Eigen::Map<const D::VecX>(x_ref), u_ff != nullptr ? &ff : nullptr, u);
-    store_row_major(u, u_out);
-    return to_c(s);
+    return checked_step(ctl->constants(), x, x_ref, u_ff, u_out, [ctl](const auto &xm, const auto &rm, const D::VecU *ff, D::VecU &u) {
+        return ctl->step(xm, rm, ff, u);
+    });
 }
 
 dpc_status_t dpc_step_dropout(dpc_t *self, const float x_ref[6], const float u_ff[3], float u_out[3]) {
@@ -203,14 +261,7 @@ dpc_status_t dpc_telemetry(const dpc_t *self, dpc_telemetry_t *out) {
         *out = dpc_telemetry_t{};
         return found.why;
     }
-    const Ctl::Telemetry &t = found.controller->telemetry();
-    store_row_major(t.dhat, out->dhat);
-    store_row_major(t.dpred, out->dpred);
-    store_row_major(t.chi, out->chi);
-    store_row_major(t.xp, out->xp);
-    store_row_major(t.u, out->u);
-    out->steps = t.steps;
-    out->dropouts = t.dropouts;
+    store_telemetry(found.controller->telemetry(), out);
     return DPC_OK;
 }
 
@@ -219,6 +270,64 @@ dpc_status_t dpc_safe_command(const dpc_t *self, float u_out[3]) {
     const Lookup found = look_up(self);
     store_row_major(found.controller != nullptr ? found.controller->safe_command() : D::VecU::Zero(), u_out);
     return found.why;
+}
+
+dpc_status_t dpc_constants_init(dpc_constants_t *constants, const dpc_config_t *cfg) {
+    if (constants == nullptr || cfg == nullptr) return DPC_ERR_NULL_POINTER;
+    if (misaligned(constants)) return DPC_ERR_MISALIGNED;
+    auto *storage = static_cast<ConstantsStorage *>(static_cast<void *>(constants->opaque));
+    const Ctl::Params p = dpc::params_from_config(*cfg);
+    const dpc::Status s = dpc::check_params<DPC_MAX_DELAY, DPC_MAX_ORDER>(p);
+    if (!dpc::ok(s)) return to_c(s);  // the storage stays as it was
+    Ctl::Constants *c = new (&storage->constants) Ctl::Constants();
+    const dpc::Status init = Ctl::init_constants(p, *c);
+    if (!dpc::ok(init)) return to_c(init);  // unreachable: the same checks passed above
+    storage->magic = kInitializedMagic;
+    return DPC_OK;
+}
+
+dpc_status_t dpc_state_reset(dpc_state_t *state, const dpc_constants_t *constants) {
+    if (state == nullptr) return DPC_ERR_NULL_POINTER;
+    const ConstantsLookup found = look_up(constants);
+    if (found.why != DPC_OK) return found.why;
+    if (misaligned(state)) return DPC_ERR_MISALIGNED;
+    StateStorage *storage = storage_of(state);
+    Ctl::State *s = new (&storage->state) Ctl::State();
+    Ctl::reset_state(*found.constants, *s);
+    storage->magic = kStateMagic;
+    return DPC_OK;
+}
+
+dpc_status_t dpc_state_step(const dpc_constants_t *constants, dpc_state_t *state, const float x[6],
+                            const float x_ref[6], const float u_ff[3], float u_out[3]) {
+    const ConstantsLookup found = look_up(constants);
+    dpc_status_t why = found.why;
+    if (why == DPC_OK && state == nullptr) why = DPC_ERR_NULL_POINTER;
+    if (why == DPC_OK && misaligned(state)) why = DPC_ERR_MISALIGNED;
+    if (why == DPC_OK && storage_of(state)->magic != kStateMagic) why = DPC_ERR_NOT_INITIALIZED;
+    if (why != DPC_OK) {
+        if (u_out != nullptr) u_out[0] = u_out[1] = u_out[2] = 0.0f;
+        return why;
+    }
+    Ctl::State &s = storage_of(state)->state;
+    const Ctl::Constants &c = *found.constants;
+    return checked_step(c, x, x_ref, u_ff, u_out, [&c, &s](const auto &xm, const auto &rm, const D::VecU *ff, D::VecU &u) {
+        return Ctl::step_state(c, s, xm, rm, ff, u);
+    });
+}
+
+dpc_status_t dpc_state_telemetry(const dpc_state_t *state, dpc_telemetry_t *out) {
+    if (out == nullptr) return DPC_ERR_NULL_POINTER;
+    dpc_status_t why = DPC_OK;
+    if (state == nullptr) why = DPC_ERR_NULL_POINTER;
+    else if (misaligned(state)) why = DPC_ERR_MISALIGNED;
+    else if (storage_of(state)->magic != kStateMagic) why = DPC_ERR_NOT_INITIALIZED;
+    if (why != DPC_OK) {
+        *out = dpc_telemetry_t{};
+        return why;
+    }
+    store_telemetry(Ctl::telemetry_of(storage_of(state)->state), out);
+    return DPC_OK;
 }
 
 }  // extern "C"

@@ -244,7 +244,7 @@ dpc::bench::DynamicStep<double> g_dyn_d_live, g_dyn_d_saved;
 dpc::bench::DynamicStep<float> g_dyn_f_live, g_dyn_f_saved;
 
 // ----- scaling in h and r ---------------------------------------------------------------
-constexpr int kScaleCapacity = 250;
+constexpr int kScaleCapacity = 1000;
 
 template <typename Ctl>
 struct ScaleCall {
@@ -266,10 +266,12 @@ void restore_scale(void *c) {
 }
 
 /// Exact counts at k = 0, h - 1, h, 2h + 2 of a closed loop with delay h on the discrete
-/// plant (the controller's own model), order R = MaxOrder (no padding).
-template <int R>
+/// plant (the controller's own model), order R = MaxOrder (no padding), with the horizon
+/// sum Horizon (the build's by default).
+template <int R, template <typename, int, int, int> class Horizon = dpc::DelayPredictor>
 void bench_scale_point(dpc_mode_t mode, int h) {
-    using Ctl = dpc::Controller<float, 6, 3, kScaleCapacity, R>;
+    using Ctl = dpc::Controller<float, 6, 3, kScaleCapacity, R, Horizon>;
+    const char *horizon = Ctl::Horizon::has_state ? "constant-time" : "direct";
     static_assert(sizeof(Ctl) % 4 == 0, "bench_copy_words copies whole words");
     static Ctl live_storage, saved_storage;
     Ctl *live = &live_storage, *saved = &saved_storage;
@@ -278,7 +280,8 @@ void bench_scale_point(dpc_mode_t mode, int h) {
     p.predictor_order = R;
     p.mode = static_cast<dpc::Mode>(static_cast<int>(mode));
     if (!dpc::ok(live->init(p))) {
-        Line().s("scale ").s(dpc_mode_str(mode)).kv("r", R).kv("h", static_cast<uint32_t>(h)).s(" invalid").log();
+        Line().s("scale ").s(dpc_mode_str(mode)).kv("r", R).kv("h", static_cast<uint32_t>(h)).s(" horizon ").s(horizon)
+            .s(" invalid").log();
         return;
     }
     dpc::sim::DiscretePlant<float, kScaleCapacity> plant;
@@ -308,6 +311,8 @@ void bench_scale_point(dpc_mode_t mode, int h) {
         .s(dpc_mode_str(mode))
         .kv("r", R)
         .kv("h", static_cast<uint32_t>(h))
+        .s(" horizon ")
+        .s(horizon)
         .kv("min", lo)
         .kv("max", hi)
         .kv("points", measured)
@@ -316,13 +321,16 @@ void bench_scale_point(dpc_mode_t mode, int h) {
 }
 
 void bench_scaling() {
-    const int delays[] = {1, 2, 5, 10, 30, 60, 120, 250};
+    const int delays[] = {1, 2, 5, 10, 30, 60, 120, 250, 300, 1000};
     for (int h : delays) {
         bench_scale_point<0>(DPC_MODE_PROPOSED, h);
         bench_scale_point<1>(DPC_MODE_PROPOSED, h);
         bench_scale_point<2>(DPC_MODE_PROPOSED, h);
         bench_scale_point<4>(DPC_MODE_PROPOSED, h);
         bench_scale_point<0>(DPC_MODE_CLASSIC, h);
+        // Both horizon forms side by side in one image, whatever the build's default.
+        bench_scale_point<2, dpc::ConstantTimeHorizon>(DPC_MODE_PROPOSED, h);
+        bench_scale_point<2, dpc::DirectHorizon>(DPC_MODE_PROPOSED, h);
     }
 }
 
@@ -348,6 +356,7 @@ int main() {
     log_sizeof<64>();
     log_sizeof<128>();
     log_sizeof<250>();
+    log_sizeof<300>();
     bench_stack();
     for (int m = 0; m <= 4; ++m) bench_mode(static_cast<dpc_mode_t>(m));
     bench_baseline("dpc-c-api", g_capi_live, g_capi_saved);

@@ -19,7 +19,7 @@ message("${tool_output}")
 
 run_tool("${NM}" -S "${PROBE}")
 foreach(kind sizeof alignof)
-  foreach(type dpc_t dpc_config_t dpc_telemetry_t)
+  foreach(type dpc_t dpc_config_t dpc_telemetry_t dpc_constants_t dpc_state_t)
     if(tool_output MATCHES "[0-9a-f]+ ([0-9a-f]+) [A-Za-z] dpc_${kind}_${type}\n")
       math(EXPR bytes "0x${CMAKE_MATCH_1}")
       message("${kind}(${type}) = ${bytes} B")

@@ -10,4 +10,6 @@ struct dpc_alignment_probe { char before; dpc_t controller; };
 const unsigned char dpc_sizeof_dpc_t[sizeof(dpc_t)] = {0};
 const unsigned char dpc_sizeof_dpc_config_t[sizeof(dpc_config_t)] = {0};
 const unsigned char dpc_sizeof_dpc_telemetry_t[sizeof(dpc_telemetry_t)] = {0};
+const unsigned char dpc_sizeof_dpc_constants_t[sizeof(dpc_constants_t)] = {0};
+const unsigned char dpc_sizeof_dpc_state_t[sizeof(dpc_state_t)] = {0};
 const unsigned char dpc_alignof_dpc_t[offsetof(struct dpc_alignment_probe, controller)] = {0};

@@ -42,7 +42,7 @@ def parse_target(path):
         elif w[0] == "baseline":
             result["baselines"][w[1]] = {k: float(kv[k]) for k in ("steps", "min", "median", "max", "mean")}
         elif w[0] == "scale":
-            entry = {"mode": w[1], "r": int(kv["r"]), "h": int(kv["h"])}
+            entry = {"mode": w[1], "r": int(kv["r"]), "h": int(kv["h"]), "horizon": kv.get("horizon")}
             if "invalid" in w:
                 entry["valid"] = False
             else:
@@ -215,11 +215,15 @@ def main(argv):
         md.append("| r \\ h | " + " | ".join(str(h) for h in hs) + " | slope per delay step |")
         md.append("|---|" + "---:|" * (len(hs) + 1))
         fits = {}
-        for label, mode, r in [("0", "proposed", 0), ("1", "proposed", 1), ("2", "proposed", 2), ("4", "proposed", 4),
-                               ("classic (no predictor)", "classic", 0)]:
+        for label, mode, r, horizon in [("0", "proposed", 0, None), ("1", "proposed", 1, None),
+                                        ("2", "proposed", 2, None), ("4", "proposed", 4, None),
+                                        ("classic (no predictor)", "classic", 0, None),
+                                        ("2, constant-time horizon", "proposed", 2, "constant-time"),
+                                        ("2, direct horizon", "proposed", 2, "direct")]:
             row, pts = [], []
             for h in hs:
-                e = next((x for x in m7["scale"] if x["mode"] == mode and x["r"] == r and x["h"] == h), None)
+                e = next((x for x in m7["scale"] if x["mode"] == mode and x["r"] == r and x["h"] == h and
+                          (horizon is None or x.get("horizon") == horizon)), None)
                 if e and e.get("valid"):
                     row.append("%d" % e["max"] if e["min"] == e["max"] else "%d-%d" % (e["min"], e["max"]))
                     pts.append((h, e["max"]))
@@ -229,7 +233,8 @@ def main(argv):
             fits[label] = {"slope": b, "intercept": a, "points": pts}
             md.append("| %s | %s | %.2f |" % (label, " | ".join(row), b))
         md.append("\nn/a: r <= h - 2 is required (MODEL.md 3b). Each cell is the exact count at k = 0, h-1, h and"
-                  " 2h+2 (min-max when they differ). Slope: least squares over the valid points.\n")
+                  " 2h+2 (min-max when they differ). Slope: least squares over the valid points. Rows 0-4 and"
+                  " classic use the build's horizon form; the last two rows run both forms in the same image.\n")
         report["scaling_fits_m7"] = fits
         plt.figure(figsize=(8, 5))
         for label, f in fits.items():
@@ -238,7 +243,7 @@ def main(argv):
                 plt.plot(xs, ys, "o-", label="r = %s" % label if label[0].isdigit() else label)
         plt.xlabel("delay h [samples]")
         plt.ylabel("instructions per dpc_step (Cortex-M7, -O2)")
-        plt.title("dpc_step cost grows linearly in h")
+        plt.title("dpc_step cost against the delay h")
         plt.grid(alpha=0.3)
         plt.legend()
         plt.tight_layout()

@@ -154,7 +154,7 @@ struct Harness {
     unsigned char *raw = new unsigned char[kRawBytes];  ///< behind the misaligned pointers (16-aligned by new)
     long op = 0;
     long overflow_replays = 0;
-    long status_count[20] = {};  ///< how often each status came back (-status), for DPC_FUZZ_VERBOSE
+    long status_count[23] = {};  ///< how often each status came back (-status), for DPC_FUZZ_VERBOSE
 };
 
 /// Which storage a call goes to.
@@ -188,7 +188,7 @@ struct Untouched {
     }
 };
 
-bool is_status(int s) { return s <= 0 && s >= -19; }
+bool is_status(int s) { return s <= 0 && s >= -22; }
 
 void count_status(Harness &h, int s) {
     if (is_status(s)) ++h.status_count[-s];
@@ -488,7 +488,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     print(", overflow replays ");
     print(h.overflow_replays);
     print("; statuses of init and step:");
-    for (int i = 0; i < 20; ++i) {
+    for (int i = 0; i < 23; ++i) {
         if (h.status_count[i] == 0) continue;
         print(" ");
         print(static_cast<long>(-i));

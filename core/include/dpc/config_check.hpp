@@ -4,13 +4,15 @@
 // Checks run in this order and the first failure is returned:
 //   T, delay range, mode, predictor order, omega0, filter pole, finiteness of A B K L M_d, input limits,
 //   A - B K Schur, I - L B Schur, finiteness of A^h, every A^i B, their sum, L (A - I),
-//   L B and the predictor's coefficients.
+//   L B and the predictor's coefficients, and last, where the constant-time horizon is built
+//   (delay_predictor.hpp) and the mode predicts, the horizon's rounding amplification.
 #pragma once
 
 #include <cmath>
 #include <limits>
 
 #include "dpc/controller_params.hpp"
+#include "dpc/delay_predictor.hpp"
 #include "dpc/disturbance_predictor.hpp"
 #include "dpc/finite.hpp"
 #include "dpc/schur.hpp"
@@ -93,6 +95,9 @@ Status check_params(const ControllerParams<Scalar, NX, NU> &p) {
     if (!all_finite(L_A_minus_I) || !all_finite(L_B) || !all_finite(predictor.gains_times_T()) ||
         !all_finite(predictor.horizon_coefficients()))
         return Status::PrecomputeOverflow;
+    if (kConstantTimeHorizon && p.mode != Mode::None &&
+        !(static_cast<double>(horizon_amplification<Scalar, NX>(p.A, p.delay_steps)) <= kMaxHorizonAmplification))
+        return Status::HorizonAmplification;
     return Status::Ok;
 }
 

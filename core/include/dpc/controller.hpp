@@ -17,8 +17,11 @@
 // measured sample afterwards moves it by L (x(k) - x^(k)), the whole gap's model error,
 // which then decays as the observer's error dynamics I - L B.
 //
-// Constants (fixed at init) and State (advanced by step) are separate members; the caller
-// owns the object, which holds no pointer and can live in static memory. No heap, no
+// Constants (fixed at init) and State (advanced by step) are separate types. A Controller
+// object holds one of each (the object API); the static *_state functions run the same
+// step on caller-owned ones, so that the Constants can be const (in flash) and several
+// States can share them. The caller owns the storage, which holds no pointer and can live
+// in static memory. No heap, no
 // exceptions, no I/O. Every step does the same arithmetic for a given mode. A step whose
 // inputs are not finite writes nothing; one whose results are not finite writes only
 // scratch (the spare buffers of the predictor and the robustness filter); both return the
@@ -37,7 +40,8 @@
 
 namespace dpc {
 
-template <typename Scalar_, int NX_, int NU_, int Capacity_, int MaxOrder_>
+template <typename Scalar_, int NX_, int NU_, int Capacity_, int MaxOrder_,
+          template <typename, int, int, int> class Horizon_ = DelayPredictor>
 class Controller {
 public:
     using Scalar = Scalar_;
@@ -49,7 +53,7 @@ public:
     using Params = ControllerParams<Scalar, NX, NU>;
     using Observer = DisturbanceObserver<Scalar, NX, NU>;
     using Predictor = DisturbancePredictor<Scalar, NU, MaxOrder>;
-    using Horizon = DelayPredictor<Scalar, NX, NU, Capacity>;
+    using Horizon = Horizon_<Scalar, NX, NU, Capacity>;
 
     /// What the last accepted step computed (all zero before the first one).
     struct Telemetry {
@@ -62,8 +66,83 @@ public:
         std::uint32_t dropouts;  ///< consecutive samples bridged without measurement up to this one
     };
 
+    /// What init derives from the configuration and a step only reads: may live in flash.
+    struct Constants {
+        bool initialized = false;
+        Mode mode;
+        int h;
+        MatUX K;
+        typename D::MatXX A;  ///< the model, for bridging a dropout and advancing the horizon sum
+        typename D::MatXU B;
+        std::uint32_t max_dropouts;
+        VecU trim;
+        VecU u_min, u_max;
+        Scalar filter_pole, filter_gain;  ///< p and 1 - p of the robustness filter
+        Observer observer;
+        Predictor predictor;
+        Horizon horizon;
+    };
+    /// Telemetry as kept: everything but xp(k), which is the newest entry of its history.
+    struct Recorded {
+        VecU dhat, dpred;
+        VecX chi;
+        VecU u;
+        std::uint32_t steps;
+    };
+    /// What a step advances (and reset rewinds).
+    struct State {
+        typename Observer::State observer;
+        typename Predictor::State predictor[2];  ///< current and spare, see step()
+        unsigned predictor_current;
+        RingBuffer<VecU, Capacity> net_input;      ///< u(j) + M_d, j = k-1, k-2, ...
+        RingBuffer<VecU, Capacity> horizon_input;  ///< w(j) = u(j) + M_d + Dhat(j) (Dhat only in proposed)
+        RingBuffer<VecX, Capacity> predictions;    ///< xp(j)
+        typename Horizon::State horizon;           ///< the horizon sum's own state (none for the direct form)
+        VecX filtered_error[2];                    ///< e_f(k-1) and a spare, see step() (used if p > 0)
+        unsigned filter_current;
+        Recorded last;
+        VecX state_used;       ///< the state the last accepted step used (measured or bridged)
+        VecU input_acting;     ///< u(k-h) + M_d at that step: the input acting on the plant then
+        std::uint32_t dropouts;  ///< consecutive bridged steps up to the last accepted one
+    };
+
+    // The object API: one controller object holding its Constants and State.
+
     /// Non-real-time. Validates everything first; on failure the controller is unchanged.
     Status init(const Params &p) {
+        const Status s = init_constants(p, own_constants_);
+        if (ok(s)) reset();
+        return s;
+    }
+    /// Back to sample 0 with the same configuration (see reset_state).
+    void reset() { reset_state(own_constants_, own_state_); }
+    /// One control period on a measured state (see step_state).
+    template <typename StateVec, typename RefVec>
+    Status step(const Eigen::MatrixBase<StateVec> &x, const Eigen::MatrixBase<RefVec> &x_ref, const VecU *u_ff,
+                VecU &u_out) {
+        return step_state(own_constants_, own_state_, x, x_ref, u_ff, u_out);
+    }
+    /// One control period without a measurement (see step_dropout_state).
+    template <typename RefVec>
+    Status step_dropout(const Eigen::MatrixBase<RefVec> &x_ref, const VecU *u_ff, VecU &u_out) {
+        return step_dropout_state(own_constants_, own_state_, x_ref, u_ff, u_out);
+    }
+    VecU safe_command() const { return safe_command_of(own_constants_); }
+    Telemetry telemetry() const { return telemetry_of(own_state_); }
+    bool initialized() const { return own_constants_.initialized; }
+    Mode mode() const { return own_constants_.mode; }
+    int delay_steps() const { return own_constants_.h; }
+    const Horizon &horizon() const { return own_constants_.horizon; }
+    const Predictor &predictor() const { return own_constants_.predictor; }
+    const Observer &observer() const { return own_constants_.observer; }
+    const Constants &constants() const { return own_constants_; }
+
+    // The split API: the same operations on caller-owned Constants (const after init, so
+    // they may sit in flash) and State (RAM).
+
+    /// Non-real-time. Validates everything first; on failure constants_ is unchanged. Call
+    /// reset_state on every State before its first step.
+    static Status init_constants(const Params &p, Constants &constants_) {
         const Status s = check_params<Capacity, MaxOrder>(p);
         if (!ok(s)) return s;
         Constants &c = constants_;
@@ -82,13 +161,12 @@ public:
         c.observer.configure(p.A, p.B, p.L);
         c.predictor.configure(p.sample_period_s, p.delay_steps, p.predictor_order, p.omega0_rad_s);
         c.horizon.configure(p.A, p.B, p.delay_steps);
-        reset();
         return Status::Ok;
     }
 
     /// Back to sample 0 with the same configuration: u(j) = -M_d for j < 0 (zero net input),
     /// Dhat(j) = 0, z(0) = L x(0) at the next step. Bounded time, no allocation.
-    void reset() {
+    static void reset_state(const Constants &constants_, State &state_) {
         State &s = state_;
         s.observer = Observer::initial_state();
         s.predictor[0] = s.predictor[1] = Predictor::initial_state();
@@ -96,6 +174,7 @@ public:
         s.net_input.fill(VecU::Zero());
         s.horizon_input.fill(VecU::Zero());
         s.predictions.fill(VecX::Zero());
+        s.horizon = constants_.horizon.initial_state();
         s.filtered_error[0] = s.filtered_error[1] = VecX::Zero();
         s.filter_current = 0;
         s.last = Recorded{VecU::Zero(), VecU::Zero(), VecX::Zero(), VecU::Zero(), 0};
@@ -110,18 +189,18 @@ public:
     /// the command to apply now, trim included. On failure u_out = safe_command() and the
     /// controller is unchanged. Real-time: the same operations at every step of a mode.
     template <typename StateVec, typename RefVec>
-    Status step(const Eigen::MatrixBase<StateVec> &x, const Eigen::MatrixBase<RefVec> &x_ref, const VecU *u_ff,
-                VecU &u_out) {
+    static Status step_state(const Constants &constants_, State &state_, const Eigen::MatrixBase<StateVec> &x,
+                             const Eigen::MatrixBase<RefVec> &x_ref, const VecU *u_ff, VecU &u_out) {
         static_assert(StateVec::SizeAtCompileTime == NX && RefVec::SizeAtCompileTime == NX, "x and x_ref need NX entries");
         const Constants &c = constants_;
         if (!c.initialized) {
             u_out.setZero();
             return Status::NotInitialized;
         }
-        if (!(nonfinite_probe(x) == Scalar(0))) return reject(Status::NonFiniteState, u_out);
-        if (!(nonfinite_probe(x_ref) == Scalar(0))) return reject(Status::NonFiniteReference, u_out);
-        if (u_ff != nullptr && !(nonfinite_probe(*u_ff) == Scalar(0))) return reject(Status::NonFiniteFeedforward, u_out);
-        return advance(x, x_ref, u_ff, u_out, false);
+        if (!(nonfinite_probe(x) == Scalar(0))) return reject(constants_, Status::NonFiniteState, u_out);
+        if (!(nonfinite_probe(x_ref) == Scalar(0))) return reject(constants_, Status::NonFiniteReference, u_out);
+        if (u_ff != nullptr && !(nonfinite_probe(*u_ff) == Scalar(0))) return reject(constants_, Status::NonFiniteFeedforward, u_out);
+        return advance(constants_, state_, x, x_ref, u_ff, u_out, false);
     }
 
     /// One control period without a measurement: the state is bridged by the model (see
@@ -130,7 +209,8 @@ public:
     /// command and nothing changed. Otherwise as step(), whose rules it follows for x_ref,
     /// u_ff and overflow. Real-time: the same operations at every call of a mode.
     template <typename RefVec>
-    Status step_dropout(const Eigen::MatrixBase<RefVec> &x_ref, const VecU *u_ff, VecU &u_out) {
+    static Status step_dropout_state(const Constants &constants_, State &state_, const Eigen::MatrixBase<RefVec> &x_ref,
+                                     const VecU *u_ff, VecU &u_out) {
         static_assert(RefVec::SizeAtCompileTime == NX, "x_ref needs NX entries");
         const Constants &c = constants_;
         const State &s = state_;
@@ -138,43 +218,38 @@ public:
             u_out.setZero();
             return Status::NotInitialized;
         }
-        if (!(nonfinite_probe(x_ref) == Scalar(0))) return reject(Status::NonFiniteReference, u_out);
-        if (u_ff != nullptr && !(nonfinite_probe(*u_ff) == Scalar(0))) return reject(Status::NonFiniteFeedforward, u_out);
-        if (s.last.steps == 0 || s.dropouts >= c.max_dropouts) return reject(Status::DropoutLimit, u_out);
+        if (!(nonfinite_probe(x_ref) == Scalar(0))) return reject(constants_, Status::NonFiniteReference, u_out);
+        if (u_ff != nullptr && !(nonfinite_probe(*u_ff) == Scalar(0))) return reject(constants_, Status::NonFiniteFeedforward, u_out);
+        if (s.last.steps == 0 || s.dropouts >= c.max_dropouts) return reject(constants_, Status::DropoutLimit, u_out);
         Scalar Ax[NX], Bw[NX];
         mat_vec(c.A, s.state_used, Ax);
         mat_vec(c.B, s.input_acting + s.last.dhat, Bw);
         VecX bridged;
         DPC_UNROLL
         for (int r = 0; r < NX; ++r) bridged(r) = Ax[r] + Bw[r];
-        return advance(bridged, x_ref, u_ff, u_out, true);
+        return advance(constants_, state_, bridged, x_ref, u_ff, u_out, true);
     }
 
     /// The command returned by a rejected step: the trim -M_d (zero net moment as modelled),
     /// clamped to the input limits. (A never-initialized controller returns zeros.)
-    VecU safe_command() const {
+    static VecU safe_command_of(const Constants &constants_) {
         const Constants &c = constants_;
         // 0 - trim rather than -trim: zero entries come out as +0, not -0.
         return c.initialized ? VecU((VecU::Zero() - c.trim).cwiseMax(c.u_min).cwiseMin(c.u_max)) : VecU::Zero();
     }
 
     /// What the last accepted step computed (xp(k) is read back from its history).
-    Telemetry telemetry() const {
+    static Telemetry telemetry_of(const State &state_) {
         const Recorded &r = state_.last;
         return Telemetry{r.dhat, r.dpred, r.chi, state_.predictions.newest(0), r.u, r.steps, state_.dropouts};
     }
-    bool initialized() const { return constants_.initialized; }
-    Mode mode() const { return constants_.mode; }
-    int delay_steps() const { return constants_.h; }
-    const Horizon &horizon() const { return constants_.horizon; }
-    const Predictor &predictor() const { return constants_.predictor; }
-    const Observer &observer() const { return constants_.observer; }
 
 private:
     /// The step of MODEL.md section 3 on the state x (measured, or bridged by step_dropout),
     /// with finite inputs.
     template <typename StateVec, typename RefVec>
-    DPC_ALWAYS_INLINE Status advance(const Eigen::MatrixBase<StateVec> &x, const Eigen::MatrixBase<RefVec> &x_ref,
+    DPC_ALWAYS_INLINE static Status advance(const Constants &constants_, State &state_,
+                                            const Eigen::MatrixBase<StateVec> &x, const Eigen::MatrixBase<RefVec> &x_ref,
                                      const VecU *u_ff, VecU &u_out, bool bridged) {
         const Constants &c = constants_;
         const State &s = state_;
@@ -187,7 +262,7 @@ private:
         if (c.mode == Mode::None)
             xp.setZero();
         else
-            c.horizon.predict(x, s.horizon_input, xp);
+            c.horizon.predict(x, s.horizon_input, s.horizon, xp);
 
         // (3a) disturbance observer, fed with the input acting now: u(k-h) + M_d.
         VecU dhat;
@@ -265,7 +340,16 @@ private:
         }
         probe += nonfinite_probe(xp) + nonfinite_probe(chi) + nonfinite_probe(horizon_input) +
                  nonfinite_probe(observer_next.z);
-        if (!(probe == Scalar(0))) return reject(Status::StepOverflow, u_out);
+        // The horizon sum of the next step, from the history as this step read it and the
+        // new input: staged here, committed below with the rest.
+        [[maybe_unused]] typename Horizon::State horizon_next;
+        if constexpr (Horizon::has_state) {
+            if (c.mode != Mode::None) {
+                c.horizon.advance(c.A, c.B, s.horizon, s.horizon_input, horizon_input, horizon_next);
+                probe += nonfinite_probe(horizon_next.block[0]) + nonfinite_probe(horizon_next.block[1]);
+            }
+        }
+        if (!(probe == Scalar(0))) return reject(constants_, Status::StepOverflow, u_out);
 
         // (3f) commit.
         State &w = state_;
@@ -277,6 +361,9 @@ private:
         w.net_input.push(net_input);
         w.horizon_input.push(horizon_input);
         w.predictions.push(xp);
+        if constexpr (Horizon::has_state) {
+            if (c.mode != Mode::None) w.horizon = horizon_next;
+        }
         if (filtered) w.filter_current = 1u - w.filter_current;
         Recorded &t = w.last;
         t.dhat = dhat;
@@ -288,50 +375,13 @@ private:
         return Status::Ok;
     }
 
-    struct Constants {
-        bool initialized = false;
-        Mode mode;
-        int h;
-        MatUX K;
-        typename D::MatXX A;  ///< the model, for bridging a dropout
-        typename D::MatXU B;
-        std::uint32_t max_dropouts;
-        VecU trim;
-        VecU u_min, u_max;
-        Scalar filter_pole, filter_gain;  ///< p and 1 - p of the robustness filter
-        Observer observer;
-        Predictor predictor;
-        Horizon horizon;
-    };
-    /// Telemetry as kept: everything but xp(k), which is the newest entry of its history.
-    struct Recorded {
-        VecU dhat, dpred;
-        VecX chi;
-        VecU u;
-        std::uint32_t steps;
-    };
-    struct State {
-        typename Observer::State observer;
-        typename Predictor::State predictor[2];  ///< current and spare, see step()
-        unsigned predictor_current;
-        RingBuffer<VecU, Capacity> net_input;      ///< u(j) + M_d, j = k-1, k-2, ...
-        RingBuffer<VecU, Capacity> horizon_input;  ///< w(j) = u(j) + M_d + Dhat(j) (Dhat only in proposed)
-        RingBuffer<VecX, Capacity> predictions;    ///< xp(j)
-        VecX filtered_error[2];                    ///< e_f(k-1) and a spare, see step() (used if p > 0)
-        unsigned filter_current;
-        Recorded last;
-        VecX state_used;       ///< the state the last accepted step used (measured or bridged)
-        VecU input_acting;     ///< u(k-h) + M_d at that step: the input acting on the plant then
-        std::uint32_t dropouts;  ///< consecutive bridged steps up to the last accepted one
-    };
-
-    Status reject(Status why, VecU &u_out) const {
-        u_out = safe_command();
+    static Status reject(const Constants &constants_, Status why, VecU &u_out) {
+        u_out = safe_command_of(constants_);
         return why;
     }
 
-    Constants constants_;
-    State state_;
+    Constants own_constants_;
+    State own_state_;
 };
 
 }  // namespace dpc

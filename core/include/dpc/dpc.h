@@ -79,6 +79,10 @@ typedef enum {
     DPC_ERR_MISALIGNED = -19,            /**< self is not DPC_STORAGE_ALIGNMENT-aligned: a cast buffer, not a
                                               dpc_t object; nothing is read or written through it */
     DPC_ERR_FILTER_POLE = -20,           /**< filter_pole not finite, < 0 or >= 1 */
+    DPC_ERR_HORIZON_AMPLIFICATION = -21, /**< constant-time horizon only (the default build): A amplifies
+                                              rounding over the horizon by max_{p<=h} ||A^p||_inf > 1000,
+                                              more than the constant-time sum may; build with
+                                              -DDPC_HORIZON=direct for such a model */
     DPC_ERR_DROPOUT_LIMIT = -22          /**< dpc_step_dropout: more than max_dropouts samples in a row without a
                                               measurement, or none since dpc_init / dpc_reset */
 } dpc_status_t;
@@ -160,11 +164,17 @@ dpc_status_t dpc_delay_steps(float delay_s, float T, uint16_t *delay_steps);
  *  *lead_steps is not written. */
 dpc_status_t dpc_reference_lead(dpc_mode_t mode, uint16_t delay_steps, uint16_t *lead_steps);
 
-/** Bytes of opaque storage for one controller at the built capacity, a multiple of 16:
- *  120 B per delay sample (the A^i B table and three histories), 32 B per predictor term
- *  (two state buffers and two coefficient vectors) and the fixed part. The library checks
- *  at compile time that the controller fits with < 256 B to spare. */
+/** \def DPC_STORAGE_BYTES
+ *  Bytes of opaque storage for one controller at the built capacity, a multiple of 16:
+ *  per delay sample 48 B (three histories), plus 72 B for the A^i B table in the direct
+ *  horizon build; 32 B per predictor term (two state buffers and two coefficient vectors);
+ *  and the fixed part. The library checks at compile time that the controller fits with
+ *  < 256 B to spare. */
+#if DPC_HORIZON_DIRECT
 #define DPC_STORAGE_BYTES ((120u * DPC_MAX_DELAY + 32u * (DPC_MAX_ORDER + 1u) + 1060u + 15u) / 16u * 16u)
+#else
+#define DPC_STORAGE_BYTES ((48u * DPC_MAX_DELAY + 32u * (DPC_MAX_ORDER + 1u) + 1120u + 15u) / 16u * 16u)
+#endif
 
 /** Every function taking a dpc_t checks that it sits on this boundary (DPC_ERR_MISALIGNED
  *  otherwise). A dpc_t object has it; a dpc_t pointer cast from a byte buffer may not. */
@@ -198,7 +208,8 @@ size_t dpc_storage_size(void);
  *  Errors, the first that applies in this order: DPC_ERR_NULL_POINTER, _MISALIGNED, _SAMPLE_PERIOD,
  *  _DELAY_RANGE, _MODE, _ORDER_RANGE, _OMEGA0, _FILTER_POLE, _NONFINITE_CONFIG, _INPUT_LIMITS,
  *  _CLOSED_LOOP_UNSTABLE, _OBSERVER_UNSTABLE, _PRECOMPUTE_OVERFLOW (A^h, any A^i B, their
- *  sum, the predictor coefficients, or the observer's L(A - I) and L B overflow float). */
+ *  sum, the predictor coefficients, or the observer's L(A - I) and L B overflow float),
+ *  _HORIZON_AMPLIFICATION (constant-time build, every mode but NONE). */
 dpc_status_t dpc_init(dpc_t *self, const dpc_config_t *cfg);
 
 /** Back to sample 0 with the same configuration. NULL, misaligned or uninitialized: no effect. */
@@ -259,6 +270,57 @@ dpc_status_t dpc_telemetry(const dpc_t *self, dpc_telemetry_t *out);
 /** The command a rejected step returns (see dpc_step). Errors: DPC_ERR_NULL_POINTER,
  *  DPC_ERR_MISALIGNED, DPC_ERR_NOT_INITIALIZED; on each, u_out (if not NULL) is zeroed. */
 dpc_status_t dpc_safe_command(const dpc_t *self, float u_out[3]);
+
+/* ----- The split API: constants (flash) and state (RAM) -------------------------------
+ * The same controller as dpc_t, in two objects: what never changes after init
+ * (dpc_constants_t: gains, model, A^h and the horizon constants, predictor and observer
+ * coefficients; read-only to a step, so it may be placed in flash once filled, or copied
+ * there from RAM) and what a step advances (dpc_state_t: histories, estimator states,
+ * telemetry). Several states may share one constants object. A state must be reset with
+ * the constants it is stepped with. Same statuses, guarantees and real-time class as
+ * dpc_init / dpc_reset / dpc_step. */
+
+/** \def DPC_CONSTANTS_BYTES
+ *  Bytes of dpc_constants_t at the built capacity, a multiple of 16: the fixed part, 8 B per
+ *  predictor term and, in the direct horizon build only, 72 B per delay sample. */
+/** \def DPC_STATE_BYTES
+ *  Bytes of dpc_state_t at the built capacity, a multiple of 16: 48 B per delay sample
+ *  (three histories), 24 B per predictor term and the fixed part. */
+#if DPC_HORIZON_DIRECT
+#define DPC_CONSTANTS_BYTES ((72u * DPC_MAX_DELAY + 8u * (DPC_MAX_ORDER + 1u) + 800u + 15u) / 16u * 16u)
+#define DPC_STATE_BYTES ((48u * DPC_MAX_DELAY + 24u * (DPC_MAX_ORDER + 1u) + 196u + 15u) / 16u * 16u)
+#else
+#define DPC_CONSTANTS_BYTES ((8u * (DPC_MAX_ORDER + 1u) + 872u + 15u) / 16u * 16u)
+#define DPC_STATE_BYTES ((48u * DPC_MAX_DELAY + 24u * (DPC_MAX_ORDER + 1u) + 248u + 15u) / 16u * 16u)
+#endif
+
+/** The constants of one controller: opaque, filled by dpc_constants_init, then read-only. */
+typedef struct {
+    DPC_STORAGE_ALIGN unsigned char opaque[DPC_CONSTANTS_BYTES]; /**< private */
+} dpc_constants_t;
+
+/** The state of one controller: opaque, set by dpc_state_reset, advanced by dpc_state_step. */
+typedef struct {
+    DPC_STORAGE_ALIGN unsigned char opaque[DPC_STATE_BYTES]; /**< private */
+} dpc_state_t;
+
+/** As dpc_init for the constants alone: validates *cfg in full (same errors, same order), then
+ *  fills *constants. On error *constants is left as it was. Init-time. */
+dpc_status_t dpc_constants_init(dpc_constants_t *constants, const dpc_config_t *cfg);
+
+/** Sample 0 for *state with these constants (as dpc_reset). Errors: DPC_ERR_NULL_POINTER,
+ *  DPC_ERR_MISALIGNED (either pointer), DPC_ERR_NOT_INITIALIZED (constants never
+ *  initialized); on error *state is not written. Init-time. */
+dpc_status_t dpc_state_reset(dpc_state_t *state, const dpc_constants_t *constants);
+
+/** As dpc_step, on (constants, state): the same statuses, safe commands and guarantees
+ *  (a rejected step writes no byte of *state but scratch, never *constants).
+ *  DPC_ERR_NOT_INITIALIZED also when *state was never reset. Real-time. */
+dpc_status_t dpc_state_step(const dpc_constants_t *constants, dpc_state_t *state, const float x[6],
+                            const float x_ref[6], const float u_ff[3], float u_out[3]);
+
+/** As dpc_telemetry, for a state. */
+dpc_status_t dpc_state_telemetry(const dpc_state_t *state, dpc_telemetry_t *out);
 
 #ifdef __cplusplus
 }

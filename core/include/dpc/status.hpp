@@ -26,6 +26,7 @@ enum class Status : int {
     StepOverflow = -18,           ///< finite inputs, but the step's arithmetic overflowed
     MisalignedStorage = -19,      ///< C API: the dpc_t pointer is not 16-byte aligned
     BadFilterPole = -20,          ///< robustness filter pole not finite or outside 0 <= p < 1
+    HorizonAmplification = -21,   ///< max_{p<=h} ||A^p|| above kMaxHorizonAmplification (constant-time horizon)
     DropoutLimit = -22,           ///< step_dropout: beyond max_dropouts, or no measurement yet
 };
 
@@ -55,6 +56,9 @@ constexpr const char *status_string(Status s) {
         case Status::StepOverflow: return "step arithmetic overflowed; step rejected";
         case Status::MisalignedStorage: return "controller storage is not 16-byte aligned (a cast buffer, not a dpc_t object)";
         case Status::BadFilterPole: return "robustness filter pole p must be finite with 0 <= p < 1";
+        case Status::HorizonAmplification:
+            return "A amplifies rounding too much over the delay horizon for the constant-time prediction "
+                   "(max over p <= h of ||A^p|| above its limit); build libdpc with -DDPC_HORIZON=direct";
         case Status::DropoutLimit:
             return "no measurement to bridge from: more than max_dropouts samples in a row without one, or none "
                    "since init or reset; step rejected";

@@ -284,7 +284,7 @@ void bench_scale_point(dpc_mode_t mode, int h) {
             .s(" invalid").log();
         return;
     }
-    dpc::sim::DiscretePlant<float, kScaleCapacity> plant;
+    static dpc::sim::DiscretePlant<float, kScaleCapacity> plant;  // its input history is too large for the stack
     plant.configure(p.A, p.B, p.trim_input, h, Vec6::Zero());
     const dpc::sim::Reference<float> reference(g_study.reference, g_study.sample_period_s);
     const dpc::sim::Disturbance<float> disturbance(g_study.disturbance, g_study.sample_period_s);

@@ -112,22 +112,34 @@ public:
 
     /// next = the state of step k+1 from s (step k), given the model (A, B), the history as
     /// step k read it (newest(0) = w(k-1), so newest(h-1) = w(k-h) leaves the window) and
-    /// the new input w(k). Writes only next. Real-time: 2 NX^2 + 2 NX NU + 3 NX operations.
+    /// the new input w(k). Writes only next (which must not be s). Real-time:
+    /// 2 NX^2 + 2 NX NU multiply-adds and NX multiplies, the twelve sums held in registers.
     DPC_ALWAYS_INLINE void advance(const MatXX &A, const MatXU &B, const State &s, const InputHistory &inputs,
                                    const VecU &entering, State &next) const {
         const bool complete = s.filled >= h_;
         const unsigned carried = complete ? s.fresh : 1u - s.fresh;
         const unsigned fresh = 1u - carried;
         const Scalar keep = complete ? Scalar(0) : Scalar(1);
-        Scalar carried_next[NX], leaving[NX], fresh_next[NX], entering_term[NX];
-        mat_vec(A, s.block[carried], carried_next);
-        mat_vec(A_h_B_, inputs.newest(h_ - 1), leaving);
-        mat_vec(A, s.block[fresh], fresh_next);
-        mat_vec(B, entering, entering_term);
+        Scalar carried_acc[NX], fresh_acc[NX];
+        mat_vec_pair(A, s.block[carried], s.block[fresh], carried_acc, fresh_acc);
+        const VecU &leaving = inputs.newest(h_ - 1);
+        DPC_UNROLL
+        for (int r = 0; r < NX; ++r) fresh_acc[r] *= keep;
+        const Scalar *ahb = A_h_B_.data();
+        const Scalar *b = B.data();
+        DPC_UNROLL
+        for (int c = 0; c < NU; ++c) {
+            const Scalar out = leaving(c), in = entering(c);
+            DPC_UNROLL
+            for (int r = 0; r < NX; ++r) {
+                carried_acc[r] -= ahb[c * NX + r] * out;
+                fresh_acc[r] += b[c * NX + r] * in;
+            }
+        }
         DPC_UNROLL
         for (int r = 0; r < NX; ++r) {
-            next.block[carried](r) = carried_next[r] - leaving[r];
-            next.block[fresh](r) = keep * fresh_next[r] + entering_term[r];
+            next.block[carried](r) = carried_acc[r];
+            next.block[fresh](r) = fresh_acc[r];
         }
         next.fresh = fresh;
         next.filled = complete ? 1 : s.filled + 1;

@@ -24,7 +24,7 @@
 // in static memory. No heap, no
 // exceptions, no I/O. Every step does the same arithmetic for a given mode. A step whose
 // inputs are not finite writes nothing; one whose results are not finite writes only
-// scratch (the spare buffers of the predictor and the robustness filter); both return the
+// scratch (the spare buffers of the predictor, the horizon sum and the robustness filter); both return the
 // safe command.
 #pragma once
 
@@ -97,7 +97,8 @@ public:
         RingBuffer<VecU, Capacity> net_input;      ///< u(j) + M_d, j = k-1, k-2, ...
         RingBuffer<VecU, Capacity> horizon_input;  ///< w(j) = u(j) + M_d + Dhat(j) (Dhat only in proposed)
         RingBuffer<VecX, Capacity> predictions;    ///< xp(j)
-        typename Horizon::State horizon;           ///< the horizon sum's own state (none for the direct form)
+        typename Horizon::State horizon[2];        ///< the horizon sum's own state, current and spare (empty: direct form)
+        unsigned horizon_current;
         VecX filtered_error[2];                    ///< e_f(k-1) and a spare, see step() (used if p > 0)
         unsigned filter_current;
         Recorded last;
@@ -174,7 +175,8 @@ public:
         s.net_input.fill(VecU::Zero());
         s.horizon_input.fill(VecU::Zero());
         s.predictions.fill(VecX::Zero());
-        s.horizon = constants_.horizon.initial_state();
+        s.horizon[0] = s.horizon[1] = constants_.horizon.initial_state();
+        s.horizon_current = 0;
         s.filtered_error[0] = s.filtered_error[1] = VecX::Zero();
         s.filter_current = 0;
         s.last = Recorded{VecU::Zero(), VecU::Zero(), VecX::Zero(), VecU::Zero(), 0};
@@ -262,7 +264,7 @@ private:
         if (c.mode == Mode::None)
             xp.setZero();
         else
-            c.horizon.predict(x, s.horizon_input, s.horizon, xp);
+            c.horizon.predict(x, s.horizon_input, s.horizon[s.horizon_current], xp);
 
         // (3a) disturbance observer, fed with the input acting now: u(k-h) + M_d.
         VecU dhat;
@@ -341,12 +343,14 @@ private:
         probe += nonfinite_probe(xp) + nonfinite_probe(chi) + nonfinite_probe(horizon_input) +
                  nonfinite_probe(observer_next.z);
         // The horizon sum of the next step, from the history as this step read it and the
-        // new input: staged here, committed below with the rest.
-        [[maybe_unused]] typename Horizon::State horizon_next;
+        // new input, written straight into the spare buffer like the predictor's. One probe
+        // of P + R covers both: a sum with an Inf or NaN term is not finite.
+        const unsigned horizon_next = 1u - s.horizon_current;
         if constexpr (Horizon::has_state) {
             if (c.mode != Mode::None) {
-                c.horizon.advance(c.A, c.B, s.horizon, s.horizon_input, horizon_input, horizon_next);
-                probe += nonfinite_probe(horizon_next.block[0]) + nonfinite_probe(horizon_next.block[1]);
+                typename Horizon::State &next = state_.horizon[horizon_next];
+                c.horizon.advance(c.A, c.B, s.horizon[s.horizon_current], s.horizon_input, horizon_input, next);
+                probe += nonfinite_probe(next.block[0] + next.block[1]);
             }
         }
         if (!(probe == Scalar(0))) return reject(constants_, Status::StepOverflow, u_out);
@@ -362,7 +366,7 @@ private:
         w.horizon_input.push(horizon_input);
         w.predictions.push(xp);
         if constexpr (Horizon::has_state) {
-            if (c.mode != Mode::None) w.horizon = horizon_next;
+            if (c.mode != Mode::None) w.horizon_current = horizon_next;
         }
         if (filtered) w.filter_current = 1u - w.filter_current;
         Recorded &t = w.last;

@@ -173,7 +173,7 @@ dpc_status_t dpc_reference_lead(dpc_mode_t mode, uint16_t delay_steps, uint16_t 
 #if DPC_HORIZON_DIRECT
 #define DPC_STORAGE_BYTES ((120u * DPC_MAX_DELAY + 32u * (DPC_MAX_ORDER + 1u) + 1060u + 15u) / 16u * 16u)
 #else
-#define DPC_STORAGE_BYTES ((48u * DPC_MAX_DELAY + 32u * (DPC_MAX_ORDER + 1u) + 1120u + 15u) / 16u * 16u)
+#define DPC_STORAGE_BYTES ((48u * DPC_MAX_DELAY + 32u * (DPC_MAX_ORDER + 1u) + 1184u + 15u) / 16u * 16u)
 #endif
 
 /** Every function taking a dpc_t checks that it sits on this boundary (DPC_ERR_MISALIGNED
@@ -287,11 +287,11 @@ dpc_status_t dpc_safe_command(const dpc_t *self, float u_out[3]);
  *  Bytes of dpc_state_t at the built capacity, a multiple of 16: 48 B per delay sample
  *  (three histories), 24 B per predictor term and the fixed part. */
 #if DPC_HORIZON_DIRECT
-#define DPC_CONSTANTS_BYTES ((72u * DPC_MAX_DELAY + 8u * (DPC_MAX_ORDER + 1u) + 800u + 15u) / 16u * 16u)
-#define DPC_STATE_BYTES ((48u * DPC_MAX_DELAY + 24u * (DPC_MAX_ORDER + 1u) + 196u + 15u) / 16u * 16u)
+#define DPC_CONSTANTS_BYTES ((72u * DPC_MAX_DELAY + 8u * (DPC_MAX_ORDER + 1u) + 808u + 15u) / 16u * 16u)
+#define DPC_STATE_BYTES ((48u * DPC_MAX_DELAY + 24u * (DPC_MAX_ORDER + 1u) + 224u + 15u) / 16u * 16u)
 #else
-#define DPC_CONSTANTS_BYTES ((8u * (DPC_MAX_ORDER + 1u) + 872u + 15u) / 16u * 16u)
-#define DPC_STATE_BYTES ((48u * DPC_MAX_DELAY + 24u * (DPC_MAX_ORDER + 1u) + 248u + 15u) / 16u * 16u)
+#define DPC_CONSTANTS_BYTES ((8u * (DPC_MAX_ORDER + 1u) + 880u + 15u) / 16u * 16u)
+#define DPC_STATE_BYTES ((48u * DPC_MAX_DELAY + 24u * (DPC_MAX_ORDER + 1u) + 320u + 15u) / 16u * 16u)
 #endif
 
 /** The constants of one controller: opaque, filled by dpc_constants_init, then read-only. */

@@ -24,4 +24,27 @@ DPC_ALWAYS_INLINE void mat_vec(const Eigen::Matrix<Scalar, NR, NC> &M, const Vec
     }
 }
 
+/// out_a = M a and out_b = M b, each sum in mat_vec's order (so the same bits as two
+/// mat_vec calls), with every coefficient of M loaded once for both.
+template <typename Scalar, int NR, int NC, typename VecA, typename VecB>
+DPC_ALWAYS_INLINE void mat_vec_pair(const Eigen::Matrix<Scalar, NR, NC> &M, const VecA &a, const VecB &b,
+                                    Scalar (&out_a)[NR], Scalar (&out_b)[NR]) {
+    const Scalar *m = M.data();
+    const Scalar a0 = a(0), b0 = b(0);
+    DPC_UNROLL
+    for (int r = 0; r < NR; ++r) {
+        out_a[r] = m[r] * a0;
+        out_b[r] = m[r] * b0;
+    }
+    DPC_UNROLL
+    for (int c = 1; c < NC; ++c) {
+        const Scalar ac = a(c), bc = b(c);
+        DPC_UNROLL
+        for (int r = 0; r < NR; ++r) {
+            out_a[r] += m[c * NR + r] * ac;
+            out_b[r] += m[c * NR + r] * bc;
+        }
+    }
+}
+
 }  // namespace dpc

@@ -21,11 +21,10 @@
 // object holds one of each (the object API); the static *_state functions run the same
 // step on caller-owned ones, so that the Constants can be const (in flash) and several
 // States can share them. The caller owns the storage, which holds no pointer and can live
-// in static memory. No heap, no
-// exceptions, no I/O. Every step does the same arithmetic for a given mode. A step whose
-// inputs are not finite writes nothing; one whose results are not finite writes only
-// scratch (the spare buffers of the predictor, the horizon sum and the robustness filter); both return the
-// safe command.
+// in static memory. No heap, no exceptions, no I/O. Every step does the same arithmetic for
+// a given mode. A step whose inputs are not finite writes nothing; one whose results are
+// not finite writes only scratch (the spare buffers of the predictor, the horizon sum and
+// the robustness filter); both return the safe command.
 #pragma once
 
 #include <cstdint>

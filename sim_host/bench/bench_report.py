@@ -329,12 +329,22 @@ def main(argv):
         if m7["stack"] is not None:
             rows.append(("stack of dpc_step <= 256 B (M7)", "%d B painted" % m7["stack"], verdict(m7["stack"] <= 256)))
         if 32 in m7["sizeof"]:
+            # The controller as measured on the target; dpc_t adds its 4 B word and rounds to 16.
             s32 = m7["sizeof"][32]["order4"]
-            storage32 = (120 * 32 + 32 * 5 + 800 + 15) // 16 * 16  # DPC_STORAGE_BYTES at DPC_MAX_DELAY 32
-            rows.append(("dpc_t at capacity 32 <= 4 KiB",
-                         "dpc_t %d B; the controller inside it %d B (MaxOrder 4), %d B (MaxOrder 2)" % (
-                             storage32, s32, m7["sizeof"][32]["order2"]),
-                         verdict(storage32 <= 4096)))
+            rows.append(("controller at capacity 32 <= 3 KiB (constant-time horizon)",
+                         "%d B (MaxOrder 4), %d B (MaxOrder 2)" % (s32, m7["sizeof"][32]["order2"]),
+                         verdict(s32 <= 3072)))
+        for h in (30, 300):
+            e = next((x for x in m7["scale"] if x["mode"] == "proposed" and x["r"] == 2 and x["h"] == h and
+                      x.get("horizon") == "constant-time" and x.get("valid")), None)
+            if e:
+                rows.append(("M7 proposed r = 2, constant-time, h = %d: <= 1000 instructions" % h, "%d" % e["max"],
+                             verdict(e["max"] <= 1000)))
+        ct = {x["h"]: x["max"] for x in m7["scale"] if x["mode"] == "proposed" and x["r"] == 2 and
+              x.get("horizon") == "constant-time" and x.get("valid")}
+        if 30 in ct and 1000 in ct:
+            rows.append(("M7 constant-time h = 1000 within 10 % of h = 30", "%.4f" % (ct[1000] / ct[30]),
+                         verdict(ct[1000] <= 1.1 * ct[30])))
     if cgi.get("naive") and cgi.get("dpc-proposed"):
         rows.append(("host: naive / dpc instructions", "%.1fx" % (cgi["naive"] / cgi["dpc-proposed"]), verdict(cgi["naive"] / cgi["dpc-proposed"] >= 5)))
         rows.append(("host: dynamic-double / dpc instructions", "%.1fx" % (cgi["dynamic-double"] / cgi["dpc-proposed"]),

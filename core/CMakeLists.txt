@@ -21,6 +21,12 @@ target_include_directories(dpc PUBLIC
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(dpc PRIVATE $<BUILD_INTERFACE:dpc_core>)
 dpc_set_warnings(dpc)
+# The campaign test calls the C API from several threads: in the coverage build its
+# counters must be atomic, or they tear and gcov reads negative counts. Only here: atomic
+# counters in the tests' own long loops would cost minutes.
+if(DPC_COVERAGE)
+  target_compile_options(dpc PRIVATE -fprofile-update=atomic)
+endif()
 
 # Installation: cmake --install gives include/dpc/, lib/libdpc.a and a CMake package, so
 # that a firmware project does find_package(dpc) and links dpc::dpc.

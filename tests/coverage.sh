@@ -13,8 +13,8 @@
 # exceptions the only branches are the code's own decisions. The heap-ban test and the
 # command-line tests need exceptions and are not part of this run; they run no core line
 # the unit tests do not. The host-tool libraries the unit tests link keep exceptions and
-# are left out of the report. The campaign test runs threads, so the counters are atomic
-# (-fprofile-update=atomic); plain ones tear, and gcov then reads negative counts.
+# are left out of the report. The campaign test calls the C API from threads, so the C
+# API's counters are atomic (core/CMakeLists.txt).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 

@@ -59,9 +59,8 @@ add_test(NAME campaign_shards_merge
 set_tests_properties(campaign_shards_merge PROPERTIES TIMEOUT 600)
 
 # Long runs and determinism (10^7 steps): its own executable, a few seconds in Release.
-# Labelled long, and so not rerun under the sanitizers (CMakePresets.json): it repeats the
-# unit tests' code paths 10^7 times. storage_formula_extremes (build-only)
-# builds its probes without the sanitizer flags, so it would only repeat itself.
+# Labelled long: it repeats the unit tests' code paths 10^7 times. (The sanitizer preset
+# runs the unit, heap-ban and command-line tests only: CMakePresets.json.)
 add_executable(dpc_long_tests test_main.cpp test_long_run.cpp)
 target_link_libraries(dpc_long_tests PRIVATE dpc_study doctest::doctest)
 dpc_set_warnings(dpc_long_tests)

@@ -27,7 +27,7 @@ dpc_status_t to_c(dpc::Status s) { return static_cast<dpc_status_t>(static_cast<
 constexpr std::uint32_t kInitializedMagic = 0x44504331u;  // "DPC1"
 
 struct Storage {
-    std::uint32_t magic;
+    std::uint32_t magic = 0;
     Ctl controller;
 };
 
@@ -51,11 +51,11 @@ static_assert(alignof(Storage) <= DPC_STORAGE_ALIGNMENT, "the alignment check is
 // dpc_constants_init succeeded on it, a state once dpc_state_reset did.
 constexpr std::uint32_t kStateMagic = 0x44505353u;  // "DPSS"
 struct ConstantsStorage {
-    std::uint32_t magic;
+    std::uint32_t magic = 0;
     Ctl::Constants constants;
 };
 struct StateStorage {
-    std::uint32_t magic;
+    std::uint32_t magic = 0;
     Ctl::State state;
 };
 static_assert(sizeof(ConstantsStorage) <= sizeof(dpc_constants_t), "DPC_CONSTANTS_BYTES is too small");
@@ -65,7 +65,10 @@ static_assert(sizeof(dpc_state_t) - sizeof(StateStorage) <= 256, "DPC_STATE_BYTE
 static_assert(alignof(ConstantsStorage) <= DPC_STORAGE_ALIGNMENT && alignof(StateStorage) <= DPC_STORAGE_ALIGNMENT,
               "the alignment check is weaker than the split objects need");
 
-bool misaligned(const void *p) { return reinterpret_cast<std::uintptr_t>(p) % DPC_STORAGE_ALIGNMENT != 0; }
+// An alignment test needs the address as a number.
+bool misaligned(const void *p) {
+    return reinterpret_cast<std::uintptr_t>(p) % DPC_STORAGE_ALIGNMENT != 0;  // NOLINT(cppcoreguidelines-pro-type-reinterpret-cast)
+}
 
 /// The constants behind p, or why there are none (NULL, misaligned, never initialized).
 struct ConstantsLookup {
@@ -123,7 +126,7 @@ struct Lookup {
 };
 Lookup look_up(const dpc_t *self) {
     if (self == nullptr) return {nullptr, DPC_ERR_NULL_POINTER};
-    if (reinterpret_cast<std::uintptr_t>(self) % DPC_STORAGE_ALIGNMENT != 0) return {nullptr, DPC_ERR_MISALIGNED};
+    if (misaligned(self)) return {nullptr, DPC_ERR_MISALIGNED};
     const Storage *s = storage_of(self);
     if (s->magic != kInitializedMagic) return {nullptr, DPC_ERR_NOT_INITIALIZED};
     return {&s->controller, DPC_OK};
@@ -164,7 +167,7 @@ dpc_status_t dpc_heli_model(const dpc_heli_params_t *params, float T, int zoh, f
     const dpc::Status model = dpc::continuous_heli_model(p, A_c, B_c);
     if (!dpc::ok(model)) return to_c(model);
     const dpc::Status s = dpc::discretize<float, DPC_NX, DPC_NU>(
-        A_c, B_c, T, zoh ? dpc::Discretization::ZeroOrderHold : dpc::Discretization::Euler, A_d, B_d);
+        A_c, B_c, T, zoh != 0 ? dpc::Discretization::ZeroOrderHold : dpc::Discretization::Euler, A_d, B_d);
     if (!dpc::ok(s)) return to_c(s);
     const D::VecU trim = dpc::trim_disturbance_input(p);
     store_row_major(A_d, A);
@@ -212,6 +215,7 @@ dpc_status_t dpc_init(dpc_t *self, const dpc_config_t *cfg) {
     const dpc::Status s = dpc::check_params<DPC_MAX_DELAY, DPC_MAX_ORDER>(p);
     if (!dpc::ok(s)) return to_c(s);  // fresh storage stays untouched
     Storage *storage = storage_of(self);
+    // NOLINTNEXTLINE(cppcoreguidelines-owning-memory): placed in the caller's storage, which owns it
     Ctl *ctl = new (&storage->controller) Ctl();
     const dpc::Status init = ctl->init(p);
     if (!dpc::ok(init)) return to_c(init);  // unreachable: the same checks passed above
@@ -279,6 +283,7 @@ dpc_status_t dpc_constants_init(dpc_constants_t *constants, const dpc_config_t *
     const Ctl::Params p = dpc::params_from_config(*cfg);
     const dpc::Status s = dpc::check_params<DPC_MAX_DELAY, DPC_MAX_ORDER>(p);
     if (!dpc::ok(s)) return to_c(s);  // the storage stays as it was
+    // NOLINTNEXTLINE(cppcoreguidelines-owning-memory): placed in the caller's storage, which owns it
     Ctl::Constants *c = new (&storage->constants) Ctl::Constants();
     const dpc::Status init = Ctl::init_constants(p, *c);
     if (!dpc::ok(init)) return to_c(init);  // unreachable: the same checks passed above
@@ -292,6 +297,7 @@ dpc_status_t dpc_state_reset(dpc_state_t *state, const dpc_constants_t *constant
     if (found.why != DPC_OK) return found.why;
     if (misaligned(state)) return DPC_ERR_MISALIGNED;
     StateStorage *storage = storage_of(state);
+    // NOLINTNEXTLINE(cppcoreguidelines-owning-memory): placed in the caller's storage, which owns it
     Ctl::State *s = new (&storage->state) Ctl::State();
     Ctl::reset_state(*found.constants, *s);
     storage->magic = kStateMagic;

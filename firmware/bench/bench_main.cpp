@@ -40,8 +40,8 @@ using Vec6 = Eigen::Matrix<float, 6, 1>;
 using Vec3 = Eigen::Matrix<float, 3, 1>;
 
 struct Line {
-    char buf[200];
-    fmt_t f;
+    char buf[200] = {};
+    fmt_t f{};
     Line() { fmt_init(&f, buf, sizeof buf); }
     Line &s(const char *t) {
         fmt_str(&f, t);
@@ -98,7 +98,7 @@ void restore_step(void *c) {
     StepCall *s = static_cast<StepCall *>(c);
     bench_copy_words(s->live, s->saved, sizeof(dpc_t));
 }
-void nothing(void *) {}
+void nothing(void * /*call: none*/) {}
 
 dpc_t g_live, g_saved;
 
@@ -113,7 +113,7 @@ void read_inputs(uint32_t k, uint16_t lead, float x[6], float x_ref[6]) {
     for (int i = 0; i < 6; ++i) x_ref[i] = xd(i);
 }
 
-bool start_airframe(const dpc_config_t &) { return hal_sim_airframe_init(g_study) == 0; }
+bool start_airframe() { return hal_sim_airframe_init(g_study) == 0; }
 
 /// The study's controller configuration (the paper's: it cannot fail).
 void study_config(dpc_config_t &cfg) {
@@ -131,7 +131,7 @@ void bench_mode(dpc_mode_t mode) {
     dpc_config_t cfg;
     study_config(cfg);
     cfg.mode = mode;
-    if (!start_airframe(cfg) || dpc_init(&g_live, &cfg) != DPC_OK) hal_exit(1);
+    if (!start_airframe() || dpc_init(&g_live, &cfg) != DPC_OK) hal_exit(1);
     const uint16_t lead = lead_of(cfg);
     uint32_t accepted = 0, rejected = 0;
     for (uint32_t k = 0; k < BENCH_STEPS; ++k) {
@@ -157,7 +157,7 @@ void bench_mode(dpc_mode_t mode) {
 void bench_stack() {
     dpc_config_t cfg;
     study_config(cfg);
-    if (!start_airframe(cfg) || dpc_init(&g_live, &cfg) != DPC_OK) hal_exit(1);
+    if (!start_airframe() || dpc_init(&g_live, &cfg) != DPC_OK) hal_exit(1);
     float x[6], x_ref[6], u[3];
     read_inputs(0, lead_of(cfg), x, x_ref);
     StepCall call{&g_live, &g_saved, x, x_ref, u, DPC_OK};
@@ -174,7 +174,9 @@ void bench_stack() {
 // ----- the baselines (proposed, h = 30) -------------------------------------------------
 template <typename Impl>
 struct BaselineCall {
+    // cppcheck-suppress unusedStructMember ; read by call_baseline and restore_baseline, templates cppcheck does not instantiate
     Impl *live;
+    // cppcheck-suppress unusedStructMember ; as live
     const Impl *saved;
     Vec6 x, x_ref;
     Vec3 u;
@@ -197,7 +199,7 @@ template <typename Impl>
 void bench_baseline(const char *name, Impl &live, Impl &saved) {
     dpc_config_t cfg;
     study_config(cfg);
-    if (!start_airframe(cfg)) hal_exit(1);
+    if (!start_airframe()) hal_exit(1);
     live.init(dpc::bench::paper_params<float>());
     for (uint32_t k = 0; k < BENCH_BASELINE_STEPS; ++k) {
         float x[6], x_ref[6];
@@ -225,7 +227,7 @@ struct CoreR2 {
 };
 struct CApiCore {
     dpc_t ctl;
-    void init(const dpc::ControllerParams<float, 6, 3> &) {
+    void init(const dpc::ControllerParams<float, 6, 3> & /*params: the study's, through dpc_config_t*/) {
         dpc_config_t cfg;
         study_config(cfg);
         dpc_init(&ctl, &cfg);
@@ -252,7 +254,7 @@ struct ScaleCall {
     const Ctl *saved;
     Vec6 x, x_ref;
     Vec3 u;
-    dpc::Status status;
+    dpc::Status status = dpc::Status::Ok;
 };
 template <typename Ctl>
 void call_scale(void *c) {
@@ -345,7 +347,7 @@ void log_sizeof() {
 int main() {
     Line().s("bench board ").s(DPC_BOARD_NAME).s(" opt ").s(BENCH_OPT).kv("sizeof_dpc_t", sizeof(dpc_t)).log();
     bench_exact_count_begin();
-    if (!bench_exact_count_self_check()) {
+    if (bench_exact_count_self_check() == 0) {
         hal_log("selfcheck FAILED: the exact counting method does not hold on this emulator");
         return 1;
     }

@@ -27,7 +27,7 @@ int raw_enum_value(const Enum &e) {
 
 /// Any fixed-size matrix or vector into a row-major float array.
 template <typename Derived>
-void store_row_major(const Eigen::MatrixBase<Derived> &m, float *out) {
+void store_row_major(const Eigen::MatrixBase<Derived> &m, float *out) {  // NOLINT(readability-non-const-parameter): written below; clang-tidy 14 misses writes in a template
     for (Eigen::Index i = 0; i < m.rows(); ++i)
         for (Eigen::Index j = 0; j < m.cols(); ++j) out[i * m.cols() + j] = m(i, j);
 }

@@ -69,10 +69,10 @@ public:
     using InputHistory = RingBuffer<VecU, Capacity>;
 
     /// What a step advances: the two accumulators of the top of this file.
-    struct State {
+    struct State {  // NOLINT(bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp): the name is the index of the implicit copy of an array member, which clang-tidy 14 reports as declared here
         VecX block[2];   ///< block[fresh] = P, the current block's Horner sum; the other = R
-        unsigned fresh;  ///< which slot is P
-        int filled;      ///< t: inputs of the current block in P, 1..h (h: complete)
+        unsigned fresh = 0;  ///< which slot is P
+        int filled = 0;      ///< t: inputs of the current block in P, 1..h (h: complete)
     };
     static constexpr bool has_state = true;
 
@@ -92,18 +92,12 @@ public:
     }
 
     /// The history w(j) = 0 for j < 0 (what reset fills in): S = 0, a complete block.
-    State initial_state() const {
-        State s;
-        s.block[0].setZero();
-        s.block[1].setZero();
-        s.fresh = 0;
-        s.filled = h_;
-        return s;
-    }
+    State initial_state() const { return State{{VecX::Zero(), VecX::Zero()}, 0, h_}; }
 
     /// xp = A^h x + S(k), S(k) = P + R. Real-time: NX^2 + 2 NX operations.
     template <typename StateVec>
-    DPC_ALWAYS_INLINE void predict(const StateVec &x, const InputHistory &, const State &s, VecX &xp) const {
+    DPC_ALWAYS_INLINE void predict(const StateVec &x, const InputHistory & /*inputs: S(k) holds them*/, const State &s,
+                                   VecX &xp) const {
         Scalar acc[NX];
         mat_vec(A_h_, x, acc);
         DPC_UNROLL

@@ -61,22 +61,22 @@ public:
         VecX chi;             ///< [rad, rad/s] the state the feedback acts on
         VecX xp;              ///< [rad, rad/s] delay-horizon prediction xp(k) of x(k+h)
         VecU u;               ///< [input units] applied command u(k), trim included
-        std::uint32_t steps;  ///< accepted steps since init or reset (saturates)
-        std::uint32_t dropouts;  ///< consecutive samples bridged without measurement up to this one
+        std::uint32_t steps = 0;     ///< accepted steps since init or reset (saturates)
+        std::uint32_t dropouts = 0;  ///< consecutive samples bridged without measurement up to this one
     };
 
     /// What init derives from the configuration and a step only reads: may live in flash.
     struct Constants {
         bool initialized = false;
-        Mode mode;
-        int h;
+        Mode mode = Mode::Proposed;
+        int h = 0;
         MatUX K;
         typename D::MatXX A;  ///< the model, for bridging a dropout and advancing the horizon sum
         typename D::MatXU B;
-        std::uint32_t max_dropouts;
+        std::uint32_t max_dropouts = 0;
         VecU trim;
         VecU u_min, u_max;
-        Scalar filter_pole, filter_gain;  ///< p and 1 - p of the robustness filter
+        Scalar filter_pole = Scalar(0), filter_gain = Scalar(0);  ///< p and 1 - p of the robustness filter
         Observer observer;
         Predictor predictor;
         Horizon horizon;
@@ -86,27 +86,29 @@ public:
         VecU dhat, dpred;
         VecX chi;
         VecU u;
-        std::uint32_t steps;
+        std::uint32_t steps = 0;
     };
     /// What a step advances (and reset rewinds).
-    struct State {
+    struct State {  // NOLINT(bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp): the name is the index of the implicit copy of an array member, which clang-tidy 14 reports as declared here
         typename Observer::State observer;
         typename Predictor::State predictor[2];  ///< current and spare, see step()
-        unsigned predictor_current;
+        unsigned predictor_current = 0;
         RingBuffer<VecU, Capacity> net_input;      ///< u(j) + M_d, j = k-1, k-2, ...
         RingBuffer<VecU, Capacity> horizon_input;  ///< w(j) = u(j) + M_d + Dhat(j) (Dhat only in proposed)
         RingBuffer<VecX, Capacity> predictions;    ///< xp(j)
         typename Horizon::State horizon[2];        ///< the horizon sum's own state, current and spare (empty: direct form)
-        unsigned horizon_current;
+        unsigned horizon_current = 0;
         VecX filtered_error[2];                    ///< e_f(k-1) and a spare, see step() (used if p > 0)
-        unsigned filter_current;
+        unsigned filter_current = 0;
         Recorded last;
         VecX state_used;       ///< the state the last accepted step used (measured or bridged)
         VecU input_acting;     ///< u(k-h) + M_d at that step: the input acting on the plant then
-        std::uint32_t dropouts;  ///< consecutive bridged steps up to the last accepted one
+        std::uint32_t dropouts = 0;  ///< consecutive bridged steps up to the last accepted one
     };
 
     // The object API: one controller object holding its Constants and State.
+
+    Controller() = default;  ///< uninitialized: every step returns NotInitialized until init
 
     /// Non-real-time. Validates everything first; on failure the controller is unchanged.
     Status init(const Params &p) {
@@ -294,35 +296,9 @@ private:
             for (int r = 0; r < NX; ++r) xp(r) += held[r];
         }
 
-        // (3d) chi(k) = xp(k) + e_f(k). The prediction error e(k) = x(k) - xp(k-h) counts once
-        // xp(k-h) exists; the "exists" test is a 0/1 weight rather than a branch, so steps
-        // before and after k = h cost the same. The robustness filter
-        // e_f(k) = p e_f(k-1) + (1 - p) e(k) starts from e_f = 0 and writes its next state into
-        // its spare buffer, like the predictor. With p = 0 (the paper, a configuration, not
-        // data) e_f is e itself, taken as it is: today's bits, signed zeros included.
+        // (3d) chi(k), the state the feedback acts on.
         VecX chi;
-        const bool filtered = uses_prediction_correction(c.mode) && c.filter_pole > Scalar(0);
-        if (c.mode == Mode::None) {
-            chi = x;
-        } else if (uses_prediction_correction(c.mode)) {
-            const Scalar have_past_prediction = s.last.steps >= static_cast<std::uint32_t>(h) ? Scalar(1) : Scalar(0);
-            const VecX &past_prediction = s.predictions.newest(h - 1);
-            if (filtered) {
-                const VecX &e_f = s.filtered_error[s.filter_current];
-                VecX &e_f_next = state_.filtered_error[1u - s.filter_current];
-                DPC_UNROLL
-                for (int r = 0; r < NX; ++r) {
-                    const Scalar error = have_past_prediction * (x(r) - past_prediction(r));
-                    e_f_next(r) = c.filter_pole * e_f(r) + c.filter_gain * error;
-                    chi(r) = xp(r) + e_f_next(r);
-                }
-            } else {
-                DPC_UNROLL
-                for (int r = 0; r < NX; ++r) chi(r) = xp(r) + have_past_prediction * (x(r) - past_prediction(r));
-            }
-        } else {
-            chi = xp;
-        }
+        correct_prediction(c, state_, x, xp, chi);
 
         // (3e) control law, then saturation; the applied u is what every history records.
         Scalar feedback[NU];
@@ -367,7 +343,7 @@ private:
         if constexpr (Horizon::has_state) {
             if (c.mode != Mode::None) w.horizon_current = horizon_next;
         }
-        if (filtered) w.filter_current = 1u - w.filter_current;
+        if (uses_filter(c)) w.filter_current = 1u - w.filter_current;
         Recorded &t = w.last;
         t.dhat = dhat;
         t.dpred = Dhat;
@@ -376,6 +352,46 @@ private:
         t.steps += t.steps != UINT32_MAX ? 1u : 0u;
         u_out = u;
         return Status::Ok;
+    }
+
+    /// Whether the robustness filter runs: a configuration, not data.
+    static bool uses_filter(const Constants &c) {
+        return uses_prediction_correction(c.mode) && c.filter_pole > Scalar(0);
+    }
+
+    /// (3d) chi(k) = xp(k) + e_f(k). The prediction error e(k) = x(k) - xp(k-h) counts once
+    /// xp(k-h) exists; the "exists" test is a 0/1 weight rather than a branch, so steps
+    /// before and after k = h cost the same. The robustness filter
+    /// e_f(k) = p e_f(k-1) + (1 - p) e(k) starts from e_f = 0 and writes its next state into
+    /// its spare buffer (state_.filtered_error, the one not current), like the predictor.
+    /// With p = 0 (the paper, a configuration, not data) e_f is e itself, taken as it is:
+    /// today's bits, signed zeros included.
+    template <typename StateVec>
+    DPC_ALWAYS_INLINE static void correct_prediction(const Constants &c, State &state_,
+                                                     const Eigen::MatrixBase<StateVec> &x, const VecX &xp, VecX &chi) {
+        const State &s = state_;
+        const int h = c.h;
+        if (c.mode == Mode::None) {
+            chi = x;
+        } else if (uses_prediction_correction(c.mode)) {
+            const Scalar have_past_prediction = s.last.steps >= static_cast<std::uint32_t>(h) ? Scalar(1) : Scalar(0);
+            const VecX &past_prediction = s.predictions.newest(h - 1);
+            if (uses_filter(c)) {
+                const VecX &e_f = s.filtered_error[s.filter_current];
+                Scalar *e_f_next = state_.filtered_error[1u - s.filter_current].data();
+                DPC_UNROLL
+                for (int r = 0; r < NX; ++r) {
+                    const Scalar error = have_past_prediction * (x(r) - past_prediction(r));
+                    e_f_next[r] = c.filter_pole * e_f(r) + c.filter_gain * error;
+                    chi(r) = xp(r) + e_f_next[r];
+                }
+            } else {
+                DPC_UNROLL
+                for (int r = 0; r < NX; ++r) chi(r) = xp(r) + have_past_prediction * (x(r) - past_prediction(r));
+            }
+        } else {
+            chi = xp;
+        }
     }
 
     static Status reject(const Constants &constants_, Status why, VecU &u_out) {

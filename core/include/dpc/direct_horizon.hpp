@@ -31,13 +31,13 @@ public:
     /// Init-time. Precondition: 1 <= delay_steps <= Capacity (the configuration checks).
     void configure(const MatXX &A, const MatXU &B, int delay_steps) {
         h_ = delay_steps;
-        MatXU A_i_B = B;
+        MatXU power_times_B = B;  // A^i B
         horizon_input_sum_.setZero();
         for (int i = 0; i < Capacity; ++i) {
             if (i < h_) {
-                table_[i] = A_i_B;
-                horizon_input_sum_ += A_i_B;
-                A_i_B = (A * A_i_B).eval();
+                table_[i] = power_times_B;
+                horizon_input_sum_ += power_times_B;
+                power_times_B = (A * power_times_B).eval();
             } else {
                 table_[i].setZero();  // never read; kept defined
             }
@@ -49,7 +49,7 @@ public:
     /// xp = A^h x + sum_{i<h} A^i B w(k-1-i), where `horizon_inputs.newest(i)` is w(k-1-i).
     /// Real-time: h table products, walked as at most two contiguous runs.
     template <typename StateVec>
-    DPC_ALWAYS_INLINE void predict(const StateVec &x, const InputHistory &horizon_inputs, const State &,
+    DPC_ALWAYS_INLINE void predict(const StateVec &x, const InputHistory &horizon_inputs, const State & /*none*/,
                                    VecX &xp) const {
         Scalar acc[NX];
         mat_vec(A_h_, x, acc);

@@ -27,7 +27,7 @@ public:
 
     struct State {
         VecU z;                ///< [input units] observer state z(k)
-        Scalar first_sample;   ///< 1 until the first update: then z(0) = L x(0) is taken
+        Scalar first_sample = Scalar(0);  ///< 1 until the first update: then z(0) = L x(0) is taken
     };
 
     /// Init-time.
@@ -46,7 +46,8 @@ public:
     template <typename StateVec>
     DPC_ALWAYS_INLINE void update(const State &s, const StateVec &x, const VecU &net_input_delayed, VecU &dhat,
                                   State &next) const {
-        Scalar Lx[NU], LAx[NU], z[NU], LBc[NU];
+        Scalar Lx[NU], LAx[NU], LBc[NU];
+        Scalar z[NU] = {};  // every entry is set below before it is read
         mat_vec(L_, x, Lx);
         mat_vec(L_A_minus_I_, x, LAx);
         VecU corrected;  // u(k-h) + M_d + dhat(k)

@@ -59,6 +59,7 @@ public:
     /// Prediction Dhat(k) = dhat(k+h|k) and the state for k+1. Real-time: fixed cost.
     /// The terms j = 0, 1, ... are summed in that order, so padded terms add exact zeros
     /// at the end and a padded predictor gives the bits of an unpadded one.
+    // cppcheck-suppress constParameter ; both are written through Eigen's operator(), which cppcheck does not parse
     DPC_ALWAYS_INLINE void update(const State &xihat, const VecU &xi, VecU &prediction, State &xihat_next) const {
         DPC_UNROLL
         for (int i = 0; i < NU; ++i) {

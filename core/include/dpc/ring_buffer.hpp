@@ -10,7 +10,7 @@
 namespace dpc {
 
 template <typename T, int Capacity>
-class RingBuffer {
+class RingBuffer {  // NOLINT(bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp): the name is the index of the implicit copy of an array member, which clang-tidy 14 reports as declared here
     static_assert(Capacity >= 1, "ring buffer capacity must be at least 1");
 
 public:

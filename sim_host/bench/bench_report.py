@@ -273,6 +273,28 @@ def main(argv):
                       ", ".join("%.1e" % timing[k]["max_rel_u_difference_vs_dpc"] for k in ("naive", "dynamic-double", "dynamic-float") if k in timing)))
         md.append("")
 
+    # Host, both horizon forms.
+    horizons_path = os.path.join(raw, "host_horizons.json")
+    horizons = json.load(open(horizons_path))["implementations"] if os.path.exists(horizons_path) else {}
+    report["host"]["horizons"] = horizons
+    if horizons or any(k.startswith(("constant-time-h", "direct-h")) for k in cgi):
+        md.append("## Host: both horizon forms side by side (core, proposed, r = 2, capacity 1000)\n")
+        md.append("| h | constant-time: callgrind instr. | direct: callgrind instr. | direct / constant-time |"
+                  " constant-time: ns p50 / p99 | direct: ns p50 / p99 | direct / constant-time (ns p50) |")
+        md.append("|---:|---:|---:|---:|---:|---:|---:|")
+        for h in (30, 300, 1000):
+            ct, di = "constant-time-h%d" % h, "direct-h%d" % h
+            ir_ct, ir_di = cgi.get(ct), cgi.get(di)
+            t_ct, t_di = horizons.get(ct), horizons.get(di)
+            md.append("| %d | %s | %s | %s | %s | %s | %s |" % (
+                h, "%.0f" % ir_ct if ir_ct else "-", "%.0f" % ir_di if ir_di else "-",
+                "%.2f" % (ir_di / ir_ct) if ir_ct and ir_di else "-",
+                "%.1f / %.1f" % (t_ct["ns_p50"], t_ct["ns_p99"]) if t_ct else "-",
+                "%.1f / %.1f" % (t_di["ns_p50"], t_di["ns_p99"]) if t_di else "-",
+                "%.2f" % (t_di["ns_p50"] / t_ct["ns_p50"]) if t_ct and t_di else "-"))
+        md.append("\nns: medians over 5 rounds, the six runs interleaved in one process (`dpc_bench horizons`);"
+                  " instructions: callgrind replays of 2000 and 1000 steps, differenced.\n")
+
     # Memory.
     md.append("## Memory\n")
     if m7 and m7["sizeof"]:

@@ -6,8 +6,12 @@
 //       the naive and dynamic-Eigen baselines (proposed, h = 30); one JSON object on stdout.
 //   dpc_bench replay IMPL N
 //       replays N steps of the recorded paper scenario through IMPL (dpc-<mode>, naive,
-//       dynamic-double, dynamic-float) and exits: for instruction counts under callgrind,
-//       differenced between two N.
+//       dynamic-double, dynamic-float, constant-time-hH, direct-hH) and exits: for
+//       instruction counts under callgrind, differenced between two N.
+//   dpc_bench horizons [--steps N] [--passes P] [--batch B]
+//       ns per step of the core (proposed, r = 2) with each horizon form, constant-time
+//       and direct, at h = 30, 300 and 1000 (kHorizonDelays), interleaved in one run; one
+//       JSON object on stdout.
 //
 // Inputs are recorded once from the closed-loop paper scenario and replayed open-loop,
 // so timing covers dpc_step alone and every implementation sees the same x(k), x_d(k+h).
@@ -22,6 +26,9 @@
 #include <vector>
 
 #include "baselines.hpp"
+#include "dpc/constant_time_horizon.hpp"
+#include "dpc/controller.hpp"
+#include "dpc/direct_horizon.hpp"
 #include "dpc/dpc.h"
 #include "sim/paper_study.hpp"
 #include "sim/plant/discrete_plant.hpp"
@@ -100,9 +107,37 @@ struct Dynamic final : Impl {
     }
 };
 
+/// The core with a chosen horizon form at delay h: proposed, r = 2, the paper's gains. The
+/// inputs are the paper scenario's (recorded at h = 30): the step's cost does not depend
+/// on the data, only on h and the form.
+constexpr int kHorizonCapacity = 1000;
+constexpr int kHorizonDelays[] = {30, 300, 1000};
+template <template <typename, int, int, int> class Horizon>
+struct Core final : Impl {
+    dpc::Controller<float, 6, 3, kHorizonCapacity, 2, Horizon> ctl;
+    explicit Core(int h) {
+        dpc::ControllerParams<float, 6, 3> p = dpc::bench::paper_params<float>();
+        p.delay_steps = h;
+        if (!dpc::ok(ctl.init(p))) std::abort();
+    }
+    void reset() override { ctl.reset(); }
+    void step(const float *x, const float *x_ref, float *u) override {
+        Eigen::Matrix<float, 3, 1> v;
+        (void)ctl.step(Eigen::Map<const Eigen::Matrix<float, 6, 1>>(x), Eigen::Map<const Eigen::Matrix<float, 6, 1>>(x_ref),
+                       nullptr, v);
+        for (int i = 0; i < 3; ++i) u[i] = v(i);
+    }
+};
+
+std::string horizon_impl_name(const char *form, int h) { return std::string(form) + "-h" + std::to_string(h); }
+
 std::unique_ptr<Impl> make(const std::string &name) {
     for (int m = 0; m <= 4; ++m)
         if (name == std::string("dpc-") + dpc::mode_name(static_cast<Mode>(m))) return std::make_unique<CApi>(static_cast<Mode>(m));
+    for (const int h : kHorizonDelays) {
+        if (name == horizon_impl_name("constant-time", h)) return std::make_unique<Core<dpc::ConstantTimeHorizon>>(h);
+        if (name == horizon_impl_name("direct", h)) return std::make_unique<Core<dpc::DirectHorizon>>(h);
+    }
     if (name == "naive") return std::make_unique<Naive>();
     if (name == "dynamic-double") return std::make_unique<Dynamic<double>>();
     if (name == "dynamic-float") return std::make_unique<Dynamic<float>>();
@@ -217,6 +252,34 @@ int timing(long steps, int passes, int batch) {
     return 0;
 }
 
+/// Both horizon forms at each of kHorizonDelays, interleaved round-robin like timing().
+int horizons(long steps, int passes, int batch) {
+    const Inputs in = record(Mode::Proposed, steps);
+    std::vector<std::string> names;
+    std::vector<std::unique_ptr<Impl>> runners;
+    for (const int h : kHorizonDelays)
+        for (const char *form : {"constant-time", "direct"}) {
+            names.push_back(horizon_impl_name(form, h));
+            runners.push_back(make(names.back()));
+        }
+    std::vector<std::vector<Timing>> rounds(runners.size());
+    const int rounds_n = 5;
+    for (int round = 0; round < rounds_n; ++round)
+        for (size_t i = 0; i < runners.size(); ++i) rounds[i].push_back(time_impl(*runners[i], in, passes, batch));
+    std::printf("{\n  \"steps\": %ld, \"passes\": %d, \"batch\": %d,\n  \"implementations\": {\n", steps, passes, batch);
+    for (size_t i = 0; i < runners.size(); ++i) {
+        std::vector<double> p50, p99;
+        for (const Timing &t : rounds[i]) {
+            p50.push_back(t.p50_ns);
+            p99.push_back(t.p99_ns);
+        }
+        std::printf("    \"%s\": {\"ns_p50\": %.2f, \"ns_p99\": %.2f, \"rounds\": %d}%s\n", names[i].c_str(),
+                    percentile(p50, 0.5), percentile(p99, 0.5), rounds_n, i + 1 < runners.size() ? "," : "");
+    }
+    std::printf("  }\n}\n");
+    return 0;
+}
+
 int replay(const std::string &name, long steps) {
     std::unique_ptr<Impl> impl = make(name);
     if (!impl) {
@@ -244,7 +307,7 @@ int replay(const std::string &name, long steps) {
 
 int main(int argc, char **argv) {
     const std::vector<std::string> a(argv + 1, argv + argc);
-    if (a.size() >= 1 && a[0] == "timing") {
+    if (a.size() >= 1 && (a[0] == "timing" || a[0] == "horizons")) {
         long steps = 10000;
         int passes = 4, batch = 50;
         for (size_t i = 1; i + 1 < a.size(); i += 2) {
@@ -260,9 +323,9 @@ int main(int argc, char **argv) {
             std::fprintf(stderr, "dpc_bench: need steps >= batch >= 1 and passes >= 1\n");
             return 2;
         }
-        return timing(steps, passes, batch);
+        return a[0] == "timing" ? timing(steps, passes, batch) : horizons(steps, passes, batch);
     }
     if (a.size() == 3 && a[0] == "replay") return replay(a[1], std::atol(a[2].c_str()));
-    std::fprintf(stderr, "usage: dpc_bench timing [--steps N] [--passes P] [--batch B] | dpc_bench replay IMPL N\n");
+    std::fprintf(stderr, "usage: dpc_bench timing|horizons [--steps N] [--passes P] [--batch B] | dpc_bench replay IMPL N\n");
     return 2;
 }

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The whole benchmark suite: host (ns per step, callgrind instructions per step) and the
+# The whole benchmark suite: host (ns per step, callgrind instructions per step, both
+# horizon forms side by side) and the
 # emulated Cortex-M7 and Cortex-M4 (exact instructions per dpc_step at -O2 and -Os, the
 # baselines, scaling in h and r, stack, sizes). Writes out/bench/: bench.json, bench.md,
 # scaling.png and the raw outputs. Figures, not tests.
@@ -32,9 +33,18 @@ else
   build/sim_host/dpc_bench timing --steps 10000 --passes 4 > "$out/raw/host_timing.json"
 fi
 
+echo "== host: ns per step of both horizon forms (core, proposed, r = 2, h = 30, 300, 1000)"
+if [ $quick = 1 ]; then
+  build/sim_host/dpc_bench horizons --steps 1000 --passes 1 > "$out/raw/host_horizons.json"
+else
+  build/sim_host/dpc_bench horizons --steps 10000 --passes 4 > "$out/raw/host_horizons.json"
+fi
+
 echo "== host: callgrind instructions per step (replays of 1000 and 2000 steps, differenced)"
 : > "$out/raw/host_callgrind.txt"
-for impl in dpc-proposed dpc-dob-hold dpc-corrected dpc-classic dpc-none naive dynamic-double dynamic-float; do
+horizon_impls=""
+for h in 30 300 1000; do horizon_impls="$horizon_impls constant-time-h$h direct-h$h"; done
+for impl in dpc-proposed dpc-dob-hold dpc-corrected dpc-classic dpc-none naive dynamic-double dynamic-float $horizon_impls; do
   for n in 1000 2000; do
     ir=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null build/sim_host/dpc_bench replay "$impl" "$n" 2>&1 |
          sed -n 's/.*Collected : \([0-9]*\).*/\1/p')

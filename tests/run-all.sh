@@ -31,8 +31,8 @@ if [ $# -eq 0 ]; then
   tests/coverage.sh
   phase "fuzzing the C API, 60 s (ASan + UBSan)"
   tests/fuzz/run_fuzz.sh 60
-  phase "static analysis: clang-tidy and cppcheck over core/, hal/, firmware/"
-  tests/static_analysis.sh || { rc=$?; [ "$rc" -eq 1 ] || exit "$rc"; echo "static analysis: findings above (not gating until fixed)"; }
+  phase "static analysis: clang-tidy and cppcheck over core/, hal/, firmware/ (a finding fails)"
+  tests/static_analysis.sh
   phase "robustness study, short run (out/robustness-quick/)"
   /usr/bin/python3 sim_host/robustness/robustness_study.py build out/robustness-quick --quick
   phase "benchmarks, short run (figures into out/bench/)"

@@ -96,7 +96,7 @@ public:
         RingBuffer<VecU, Capacity> net_input;      ///< u(j) + M_d, j = k-1, k-2, ...
         RingBuffer<VecU, Capacity> horizon_input;  ///< w(j) = u(j) + M_d + Dhat(j) (Dhat only in proposed)
         RingBuffer<VecX, Capacity> predictions;    ///< xp(j)
-        typename Horizon::State horizon[2];        ///< the horizon sum's own state, current and spare (empty: direct form)
+        typename Horizon::State horizon[2] = {};   ///< the horizon sum's own state, current and spare (empty: direct form)
         unsigned horizon_current = 0;
         VecX filtered_error[2];                    ///< e_f(k-1) and a spare, see step() (used if p > 0)
         unsigned filter_current = 0;

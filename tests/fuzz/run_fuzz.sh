@@ -17,8 +17,11 @@ mkdir -p "$out/corpus" "$out/artifacts"
 
 # UBSan's "undefined" group includes float-cast-overflow (an out-of-range float-to-int
 # conversion); -fno-sanitize-recover turns every report into a finding.
-clang++-14 -std=c++17 -g -O1 -fno-omit-frame-pointer \
+# -O2 and the coverage ignore list (coverage_ignore.txt says why) make it about 4x faster
+# than -O1 with Eigen traced; the sanitizers' checks are the same.
+clang++-14 -std=c++17 -g -O2 -fno-omit-frame-pointer \
   -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
+  -fsanitize-coverage-ignorelist=tests/fuzz/coverage_ignore.txt \
   -I core/include -I build/core/generated -isystem /usr/include/eigen3 \
   tests/fuzz/fuzz_c_api.cpp core/src/dpc.cpp -o "$out/fuzz_c_api"
 

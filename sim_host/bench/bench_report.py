@@ -68,13 +68,14 @@ def parse_size(path):
 
 
 def parse_step_symbols(path):
-    """nm -S sizes of dpc_step and Controller::step in the -O2 and -Os archives (in order)."""
+    """nm -S sizes of dpc_step and Controller::step_state (the step body) in the -O2 and -Os archives (in order)."""
     if not os.path.exists(path):
         return []
     sizes = []
     for line in open(path):
         w = line.split()
-        sizes.append({"size": int(w[1], 16), "symbol": " ".join(w[3:])[:60]})
+        name = " ".join(w[3:])
+        sizes.append({"size": int(w[1], 16), "symbol": "Controller::step_state" if "::step_state<" in name else name[:60]})
     return sizes
 
 
@@ -106,16 +107,20 @@ def stack_from_callgraph(ci_path, su_path, root="dpc_step"):
 
 
 # ------------------------------------------------------------------------------ FLOPs
-def flops_per_step(h, r, max_order, mode="proposed"):
+def flops_per_step(h, r, max_order, mode="proposed", horizon="constant-time"):
     """Floating-point operations of one step as implemented: a multiply-add counts 2,
-    a multiply or an add 1. 'algorithm': the arithmetic of MODEL.md section 3 at order r;
-    'executed': with the predictor padded to max_order; 'checks': the finiteness probes."""
+    a multiply or an add 1. 'algorithm': the arithmetic of MODEL.md section 3 at order r
+    with the given horizon form; 'executed': with the predictor padded to max_order;
+    'checks': the finiteness probes."""
     mac = lambda n: 2 * n  # noqa: E731
     dob = mac(NU * NX) * 2 + mac(NU) + NU + NU + mac(NU * NU) + 2 * NU
     terms = lambda n: NU * (1 + n * 4 + (n - 1) * 2)  # noqa: E731  innovation, per term, T*xihat
     predictor = terms(r + 1) if mode == "proposed" else 0
     padded = terms(max_order + 1) if mode == "proposed" else 0
-    horizon = mac(NX * NX) + h * mac(NX * NU)
+    if horizon == "direct":  # A^h x and the h table products
+        horizon = mac(NX * NX) + h * mac(NX * NU)
+    else:  # A^h x + (P + R); then A P and A R, the 0/1 weight, B w(k) and A^h B w(k-h)
+        horizon = mac(NX * NX) + 2 * NX + 2 * mac(NX * NX) + NX + 2 * mac(NX * NU)
     chi = 3 * NX if mode in ("proposed", "corrected") else 0
     law = NX + mac(NU * NX) + 2 * NU + NU + (NU if mode == "proposed" else 0)
     checks = mac(2 * NX + NU + NX + NX + NU + NU + (NU * (max_order + 1) if mode == "proposed" else 0))
@@ -169,7 +174,12 @@ def main(argv):
         b["stack_static"] = stack_from_callgraph(os.path.join(raw, "%s_dpc.ci" % board), os.path.join(raw, "%s_dpc.su" % board))
         report["boards"][board] = b
 
-    flops = flops_per_step(30, 2, 4)
+    m7_main = report["boards"]["m7"].get("O2-quick" if quick else "O2") or {}
+    # The rows of the scaling table without a form of their own run the build's horizon form.
+    build_horizon = next((e["horizon"] for e in m7_main.get("scale", []) if e["mode"] == "classic" and e.get("horizon")),
+                         "constant-time")
+    report["build_horizon"] = build_horizon
+    flops = flops_per_step(30, 2, 4, horizon=build_horizon)
     report["flops_h30_r2"] = flops
 
     md = []
@@ -241,9 +251,12 @@ def main(argv):
             if f["points"]:
                 xs, ys = zip(*f["points"])
                 plt.plot(xs, ys, "o-", label="r = %s" % label if label[0].isdigit() else label)
-        plt.xlabel("delay h [samples]")
-        plt.ylabel("instructions per dpc_step (Cortex-M7, -O2)")
-        plt.title("dpc_step cost against the delay h")
+        # Log axes: h spans 1 to 1000, and the direct sum's count 1 000 to 23 000.
+        plt.xscale("log")
+        plt.yscale("log")
+        plt.xlabel("delay h [samples] (log)")
+        plt.ylabel("instructions per dpc_step (Cortex-M7, -O2; log)")
+        plt.title("dpc_step cost against the delay h (build's horizon: %s)" % build_horizon)
         plt.grid(alpha=0.3)
         plt.legend()
         plt.tight_layout()
@@ -321,14 +334,17 @@ def main(argv):
     # FLOPs.
     if m7:
         prop = m7["modes"].get("proposed")
-        md.append("## Arithmetic per step (proposed, h = 30, r = 2, C API MaxOrder 4)\n")
+        md.append("## Arithmetic per step (proposed, h = 30, r = 2, C API MaxOrder 4, %s horizon)\n" % build_horizon)
         md.append("FLOPs of MODEL.md section 3: %d (multiply-add = 2); executed with the predictor padded to order 4: %d;"
                   " finiteness checks: %d more." % (flops["algorithm"], flops["executed"], flops["checks"]))
         if prop:
             md.append(" Cortex-M7 -O2: %d instructions, i.e. %.2f instructions per algorithm FLOP, %.2f per executed FLOP"
-                      " (checks included). The horizon loop alone: 22 instructions for 36 FLOPs per delay step.\n" % (
+                      " (checks included).%s\n" % (
                           prop["median"], prop["median"] / flops["algorithm"],
-                          prop["median"] / (flops["executed"] + flops["checks"])))
+                          prop["median"] / (flops["executed"] + flops["checks"]),
+                          " The direct sum's loop: 22 instructions for 36 FLOPs per delay step." if build_horizon == "direct" else
+                          " The direct sum would do %d FLOPs more at this h." % (
+                              flops_per_step(30, 2, 4, horizon="direct")["algorithm"] - flops["algorithm"])))
 
     # Targets.
     md.append("## Targets\n")

@@ -118,6 +118,27 @@ if(DPC_DESIGN_HEADER)
   mps2_add_qemu_test(fc_design fc_design REGEX "controller: dpc_design_config of .*steps 10000 rejected 0" TIMEOUT 120)
 endif()
 
+# Constants in flash (README "Constants in flash"): the constants_dump image prints the bytes
+# of the paper configuration's dpc_constants_t as computed on this target; at build time
+# QEMU runs it and its output becomes dpc_flash_constants.h, which fc_flash_constants
+# compiles into a const object in the code region and runs the split API on.
+mps2_add_image(constants_dump SOURCES app/constants_dump_main.cpp LIBRARIES dpc::dpc hal::fmt)
+set(flash_constants_dir "${CMAKE_CURRENT_BINARY_DIR}/generated")
+string(REPLACE ";" "|" dump_emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
+add_custom_command(OUTPUT "${flash_constants_dir}/dpc_flash_constants.h"
+  COMMAND "${CMAKE_COMMAND}" -E make_directory "${flash_constants_dir}"
+  COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${dump_emulator}" "-DELF=$<TARGET_FILE:constants_dump>"
+          "-DOUT=${flash_constants_dir}/dpc_flash_constants.h" -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/dump_constants.cmake"
+  DEPENDS constants_dump "${CMAKE_CURRENT_SOURCE_DIR}/cmake/dump_constants.cmake"
+  COMMENT "constants_dump under QEMU: dpc_flash_constants.h"
+  VERBATIM)
+add_custom_target(flash_constants_header DEPENDS "${flash_constants_dir}/dpc_flash_constants.h")
+mps2_add_image(fc_flash_constants SOURCES app/fc_flash_constants_main.cpp "${flash_constants_dir}/dpc_flash_constants.h"
+               LIBRARIES ${fc_default_stack} hal::fmt)
+target_include_directories(fc_flash_constants PRIVATE "${flash_constants_dir}")
+mps2_add_qemu_test(fc_flash_constants fc_flash_constants
+                   REGEX "flash constants: in_flash 1 bytes_equal 1 steps 2000 mismatches 0" TIMEOUT 120)
+
 # The VFP (VLDM) horizon kernel computes the bits of the portable one.
 mps2_add_image(kernel_check SOURCES app/kernel_check_main.cpp LIBRARIES dpc::core hal::fmt)
 mps2_add_qemu_test(kernel_check kernel_check REGEX "kernel_check: runs 1300 mismatches 0" TIMEOUT 60)

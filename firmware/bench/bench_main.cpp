@@ -330,9 +330,12 @@ void bench_scaling() {
         bench_scale_point<2>(DPC_MODE_PROPOSED, h);
         bench_scale_point<4>(DPC_MODE_PROPOSED, h);
         bench_scale_point<0>(DPC_MODE_CLASSIC, h);
-        // Both horizon forms side by side in one image, whatever the build's default.
+        // Both horizon forms side by side in one image, whatever the build's default; the
+        // classic mode has no predictor, so h = 1 and 2 are valid for it.
         bench_scale_point<2, dpc::ConstantTimeHorizon>(DPC_MODE_PROPOSED, h);
         bench_scale_point<2, dpc::DirectHorizon>(DPC_MODE_PROPOSED, h);
+        bench_scale_point<0, dpc::ConstantTimeHorizon>(DPC_MODE_CLASSIC, h);
+        bench_scale_point<0, dpc::DirectHorizon>(DPC_MODE_CLASSIC, h);
     }
 }
 

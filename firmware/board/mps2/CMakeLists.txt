@@ -6,7 +6,7 @@
 set(MPS2_STACK_SIZE 16384 CACHE STRING "Main stack size of mps2 images in bytes (multiple of 8)")
 set(MPS2_LINKER_SCRIPT "${CMAKE_CURRENT_SOURCE_DIR}/mps2.ld")
 
-add_library(board_mps2 OBJECT vectors.c reset.c fault.c stack.c libc_stubs.c)
+add_library(board_mps2 OBJECT vectors.c reset.c fault.c stack.c memory_map.c libc_stubs.c)
 add_library(board::mps2 ALIAS board_mps2)
 target_include_directories(board_mps2 PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_link_libraries(board_mps2 PUBLIC hal_mps2)

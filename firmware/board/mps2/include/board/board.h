@@ -32,6 +32,10 @@ uint32_t board_stack_high_water_bytes(void);
 /** Size of the stack region in bytes (linker script; CMake option MPS2_STACK_SIZE). */
 uint32_t board_stack_size_bytes(void);
 
+/** Nonzero if p lies in the code region, flash on a real board: where the linker puts code,
+ *  const data and .data's initial values (everything below the load address of .data). */
+int board_in_code_region(const void *p);
+
 /** Common entry of every fault and unexpected exception: prints the fault registers and
  *  the stacked frame via semihosting and exits with BOARD_EXIT_FAULT. */
 void board_exception_report(const uint32_t *frame, uint32_t exc_return) __attribute__((noreturn));

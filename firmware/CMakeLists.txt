@@ -107,6 +107,26 @@ mps2_add_qemu_test(fc_fault_nan_state fc_fault_nan_state STATUS 5
                    REGEX "rejected k=500 status=-15 [(]state x[(]k[)] holds a NaN or Inf; step rejected[)].*steps 1000 rejected 1 first_status -15 at 500"
                    TIMEOUT 60)
 
+# Constants in flash (README "Constants in flash"): a constants_dump image prints the bytes
+# of a configuration's dpc_constants_t as computed on this target; at build time QEMU runs
+# it and its output becomes a header (generated/<header>) defining
+# DPC_FLASH_CONSTANTS_INITIALIZER, for a const object in the code region.
+set(flash_constants_dir "${CMAKE_CURRENT_BINARY_DIR}/generated")
+string(REPLACE ";" "|" dump_emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
+function(fc_add_flash_constants image header)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "DEFINITIONS")
+  mps2_add_image(${image} SOURCES app/constants_dump_main.cpp LIBRARIES dpc::dpc hal::fmt)
+  target_compile_definitions(${image} PRIVATE ${arg_DEFINITIONS})
+  add_custom_command(OUTPUT "${flash_constants_dir}/${header}"
+    COMMAND "${CMAKE_COMMAND}" -E make_directory "${flash_constants_dir}"
+    COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${dump_emulator}" "-DELF=$<TARGET_FILE:${image}>"
+            "-DOUT=${flash_constants_dir}/${header}" -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/dump_constants.cmake"
+    DEPENDS ${image} "${CMAKE_CURRENT_SOURCE_DIR}/cmake/dump_constants.cmake"
+    COMMENT "${image} under QEMU: ${header}"
+    VERBATIM)
+  add_custom_target(${image}_header ALL DEPENDS "${flash_constants_dir}/${header}")
+endfunction()
+
 # A design of one's own (README "Your own helicopter"): -DDPC_DESIGN_HEADER=design.h, a header
 # dpc_design wrote, builds fc_design, the paper scenario flown with that configuration.
 set(DPC_DESIGN_HEADER "" CACHE FILEPATH "Header written by dpc_design --header: builds the fc_design image and its QEMU test")
@@ -116,23 +136,14 @@ if(DPC_DESIGN_HEADER)
   endif()
   fc_add_scenario_image(fc_design LIBRARIES ${fc_default_stack} DEFINITIONS "FC_DESIGN_HEADER=\"${DPC_DESIGN_HEADER}\"")
   mps2_add_qemu_test(fc_design fc_design REGEX "controller: dpc_design_config of .*steps 10000 rejected 0" TIMEOUT 120)
+  # Its constants for flash: generated/dpc_design_constants.h.
+  fc_add_flash_constants(constants_dump_design dpc_design_constants.h
+                         DEFINITIONS "FC_DESIGN_HEADER=\"${DPC_DESIGN_HEADER}\"")
 endif()
 
-# Constants in flash (README "Constants in flash"): the constants_dump image prints the bytes
-# of the paper configuration's dpc_constants_t as computed on this target; at build time
-# QEMU runs it and its output becomes dpc_flash_constants.h, which fc_flash_constants
-# compiles into a const object in the code region and runs the split API on.
-mps2_add_image(constants_dump SOURCES app/constants_dump_main.cpp LIBRARIES dpc::dpc hal::fmt)
-set(flash_constants_dir "${CMAKE_CURRENT_BINARY_DIR}/generated")
-string(REPLACE ";" "|" dump_emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
-add_custom_command(OUTPUT "${flash_constants_dir}/dpc_flash_constants.h"
-  COMMAND "${CMAKE_COMMAND}" -E make_directory "${flash_constants_dir}"
-  COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${dump_emulator}" "-DELF=$<TARGET_FILE:constants_dump>"
-          "-DOUT=${flash_constants_dir}/dpc_flash_constants.h" -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/dump_constants.cmake"
-  DEPENDS constants_dump "${CMAKE_CURRENT_SOURCE_DIR}/cmake/dump_constants.cmake"
-  COMMENT "constants_dump under QEMU: dpc_flash_constants.h"
-  VERBATIM)
-add_custom_target(flash_constants_header DEPENDS "${flash_constants_dir}/dpc_flash_constants.h")
+# The paper's configuration, and fc_flash_constants, which runs the split API on it from
+# flash and checks it against dpc_step.
+fc_add_flash_constants(constants_dump dpc_flash_constants.h)
 mps2_add_image(fc_flash_constants SOURCES app/fc_flash_constants_main.cpp "${flash_constants_dir}/dpc_flash_constants.h"
                LIBRARIES ${fc_default_stack} hal::fmt)
 target_include_directories(fc_flash_constants PRIVATE "${flash_constants_dir}")

@@ -26,7 +26,7 @@ done
 cmake --preset host >/dev/null
 cmake --preset cortex-m7 >/dev/null
 # fc_flash_constants includes a header that a target image generates at build time.
-cmake --build --preset cortex-m7 --target flash_constants_header >/dev/null
+cmake --build --preset cortex-m7 --target constants_dump_header >/dev/null
 out=build-static
 mkdir -p "$out"
 # One database for both tools: the selected folders' sources, host entries first; target

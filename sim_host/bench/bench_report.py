@@ -229,7 +229,9 @@ def main(argv):
                                         ("2", "proposed", 2, None), ("4", "proposed", 4, None),
                                         ("classic (no predictor)", "classic", 0, None),
                                         ("2, constant-time horizon", "proposed", 2, "constant-time"),
-                                        ("2, direct horizon", "proposed", 2, "direct")]:
+                                        ("2, direct horizon", "proposed", 2, "direct"),
+                                        ("classic, constant-time horizon", "classic", 0, "constant-time"),
+                                        ("classic, direct horizon", "classic", 0, "direct")]:
             row, pts = [], []
             for h in hs:
                 e = next((x for x in m7["scale"] if x["mode"] == mode and x["r"] == r and x["h"] == h and
@@ -244,7 +246,7 @@ def main(argv):
             md.append("| %s | %s | %.2f |" % (label, " | ".join(row), b))
         md.append("\nn/a: r <= h - 2 is required (MODEL.md 3b). Each cell is the exact count at k = 0, h-1, h and"
                   " 2h+2 (min-max when they differ). Slope: least squares over the valid points. Rows 0-4 and"
-                  " classic use the build's horizon form; the last two rows run both forms in the same image.\n")
+                  " classic use the build's horizon form; the last four rows run both forms in the same image.\n")
         report["scaling_fits_m7"] = fits
         plt.figure(figsize=(8, 5))
         for label, f in fits.items():

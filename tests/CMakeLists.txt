@@ -71,6 +71,8 @@ set_tests_properties(long_run PROPERTIES TIMEOUT 900 LABELS long)
 add_executable(dpc_design_tests
   test_main.cpp
   test_design_closed_loop.cpp
+  test_design_frequency_response.cpp
+  test_design_input_margins.cpp
   test_design_gains.cpp
   test_design_margins.cpp
   test_design_search.cpp

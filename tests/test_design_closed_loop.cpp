@@ -36,7 +36,7 @@ TruePlant true_plant(const Case &c) {
     HeliParams<double> heli = paper_heli_params<double>();
     heli.mass = c.plant_mass_kg;
     REQUIRE(design::set_plant_model(heli, 0.01, Discretization::Euler, p) == "");
-    p.input_gain = c.input_gain;
+    p.input_gain.setConstant(c.input_gain);
     p.delay_steps = c.delay_steps;
     return p;
 }

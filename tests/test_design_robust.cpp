@@ -58,7 +58,7 @@ TEST_CASE("the robust design stays bounded in simulation at the edge of every re
         dd::plant_with_gain(d, kRequired.gain_lo),               dd::plant_with_gain(d, kRequired.gain_hi)};
     for (const dd::TruePlant &plant : edges) {
         CAPTURE(plant.delay_steps);
-        CAPTURE(plant.input_gain);
+        CAPTURE(plant.input_gain(0));
         const double rho = dd::closed_loop_spectral_radius(d, plant);
         CAPTURE(rho);
         REQUIRE(rho < 1);

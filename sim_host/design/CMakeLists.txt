@@ -5,6 +5,9 @@ add_library(dpc_designlib STATIC
   observer_design.cpp
   spectral_radius.cpp
   closed_loop.cpp
+  frequency_response.cpp
+  structured_singular_value.cpp
+  input_margins.cpp
   margins.cpp
   tracking.cpp
   robust_search.cpp)

@@ -70,7 +70,13 @@ TruePlant plant_with_mass(const Design &design, const PlantFamily &family, doubl
 
 TruePlant plant_with_gain(const Design &design, double input_gain) {
     TruePlant p = nominal_plant(design);
-    p.input_gain = input_gain;
+    p.input_gain.setConstant(input_gain);
+    return p;
+}
+
+TruePlant plant_with_channel_gain(const Design &design, int channel, double input_gain) {
+    TruePlant p = nominal_plant(design);
+    p.input_gain(channel) = input_gain;
     return p;
 }
 
@@ -78,6 +84,18 @@ TruePlant plant_with_delay(const Design &design, double delay_steps) {
     TruePlant p = nominal_plant(design);
     p.delay_steps = delay_steps;
     return p;
+}
+
+StableRange gain_range(const Design &design, const std::function<TruePlant(double)> &plant_at,
+                       const MarginSearch &search, int &spectral_radii) {
+    auto gain_stable = [&](double g) {
+        ++spectral_radii;
+        return closed_loop_spectral_radius(design, plant_at(g)) < 1;
+    };
+    const double factor = search.gain_scan_factor;
+    return stable_range(
+        gain_stable, 1, search.gain_min, search.gain_max, [factor](double g) { return g * factor; },
+        [factor](double g) { return g / factor; }, search.gain_resolution);
 }
 
 ModeMargins mode_margins(const Design &design, const PlantFamily &family, const MarginSearch &search) {
@@ -125,11 +143,8 @@ ModeMargins mode_margins(const Design &design, const PlantFamily &family, const 
         mass_stable, family.model_heli.mass, search.mass_min_kg, search.mass_max_kg, [dm](double kg) { return kg + dm; },
         [dm](double kg) { return kg - dm; }, search.mass_resolution_kg);
 
-    auto gain_stable = [&](double g) { return stable_for(plant_with_gain(design, g)); };
-    const double factor = search.gain_scan_factor;
-    m.input_gain = stable_range(
-        gain_stable, 1, search.gain_min, search.gain_max, [factor](double g) { return g * factor; },
-        [factor](double g) { return g / factor; }, search.gain_resolution);
+    m.input_gain = gain_range(design, [&design](double g) { return plant_with_gain(design, g); }, search,
+                              m.spectral_radii);
     m.input_gain_dB = m.input_gain;
     m.input_gain_dB.lo = 20 * std::log10(m.input_gain.lo);
     m.input_gain_dB.hi = 20 * std::log10(m.input_gain.hi);

@@ -18,6 +18,7 @@
 // and flagged. If the nominal point itself is unstable, every interval is empty.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,11 @@ struct PlantFamily {
     Discretization discretization = Discretization::Euler;
 };
 
+/// The stable interval of a gain factor g around 1 (nominal stable), as input_gain is found:
+/// `plant_at(g)` is the plant with that factor (every channel, or one alone).
+StableRange gain_range(const Design &design, const std::function<TruePlant(double)> &plant_at,
+                       const MarginSearch &search, int &spectral_radii);
+
 /// Margins of one mode (design.mode).
 ModeMargins mode_margins(const Design &design, const PlantFamily &family, const MarginSearch &search = {});
 
@@ -75,7 +81,8 @@ Margins margins_all_modes(const Design &design, const PlantFamily &family, const
 
 /// The plant with one property changed from nominal.
 TruePlant plant_with_mass(const Design &design, const PlantFamily &family, double mass_kg);
-TruePlant plant_with_gain(const Design &design, double input_gain);
+TruePlant plant_with_gain(const Design &design, double input_gain);  ///< every channel
+TruePlant plant_with_channel_gain(const Design &design, int channel, double input_gain);  ///< channel 0 .. 2 only
 TruePlant plant_with_delay(const Design &design, double delay_steps);
 
 }  // namespace dpc::design

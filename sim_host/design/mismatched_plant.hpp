@@ -1,5 +1,5 @@
 // A time-domain plant that differs from the controller's model, for checking the closed-
-// loop analysis by simulation: x(k+1) = A_p x(k) + g B_p [(1 - f) u(k-n) + f u(k-n-1) + M_d]
+// loop analysis by simulation: x(k+1) = A_p x(k) + B_p G [(1 - f) u(k-n) + f u(k-n-1) + M_d]
 // with the true delay h_p = n + f (TruePlant). Host-side: the input history is a deque.
 #pragma once
 
@@ -14,7 +14,7 @@ class MismatchedPlant {
 public:
     /// u(j) = -M_d (the trim: no net input) for j < 0, like the study's plants.
     MismatchedPlant(const TruePlant &plant, const VecU &trim_input, const VecX &x0)
-        : A_(plant.A), B_(plant.input_gain * plant.B), trim_(trim_input), x_(x0),
+        : A_(plant.A), B_(plant.B * plant.input_gain.asDiagonal()), trim_(trim_input), x_(x0),
           n_(static_cast<int>(std::floor(plant.delay_steps))), f_(plant.delay_steps - n_),
           past_(static_cast<size_t>(n_ + 2), VecU(-trim_input)) {}
 

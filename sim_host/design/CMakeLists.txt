@@ -8,7 +8,11 @@ add_library(dpc_designlib STATIC
   frequency_response.cpp
   structured_singular_value.cpp
   input_margins.cpp
+  damping.cpp
+  step_response.cpp
+  flying_qualities.cpp
   margins.cpp
+  requirements.cpp
   tracking.cpp
   robust_search.cpp)
 target_include_directories(dpc_designlib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

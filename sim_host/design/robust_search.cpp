@@ -67,17 +67,7 @@ Point point_of(const DesignChoice &c) {
 }
 
 /// One stability check point: a plant with one property off nominal.
-struct Check {
-    enum Kind { Delay, Mass, Gain } kind;
-    double value;  // offset [samples], mass [kg] or gain [-]
-    std::string name() const {
-        std::ostringstream s;
-        if (kind == Delay) s << "delay h" << (value >= 0 ? "+" : "") << value;
-        if (kind == Mass) s << "mass " << value << " kg";
-        if (kind == Gain) s << "input gain " << value;
-        return s.str();
-    }
-};
+using Check = OffNominal;
 
 class Evaluator {
 public:
@@ -138,9 +128,7 @@ public:
 
     double radius(const Design &d, const Check &k) {
         ++radii_;
-        if (k.kind == Check::Delay) return closed_loop_spectral_radius(d, plant_with_delay(d, d.delay_steps + k.value));
-        if (k.kind == Check::Mass) return closed_loop_spectral_radius(d, plant_with_mass(d, family_, k.value));
-        return closed_loop_spectral_radius(d, plant_with_gain(d, k.value));
+        return closed_loop_spectral_radius(d, k.plant(d, family_));
     }
 
 private:

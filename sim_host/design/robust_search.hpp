@@ -38,6 +38,7 @@
 
 #include "design_types.hpp"
 #include "margins.hpp"
+#include "requirements.hpp"
 #include "tracking.hpp"
 
 namespace dpc::design {
@@ -48,14 +49,6 @@ struct DesignChoice {
     double omega0_rad_s = 0.35;
     int predictor_order = 2;
     double filter_pole = 0;
-};
-
-/// The required margins, as offsets and values around nominal.
-struct Requirements {
-    double delay_lo = -2, delay_hi = 2;  ///< [samples] relative to h, fractional included
-    double mass_lo_kg = 8, mass_hi_kg = 15;
-    double gain_lo = 0.5, gain_hi = 2;
-    bool feedforward_too = false;  ///< also better than the comparison with feedforward
 };
 
 struct SearchSettings {

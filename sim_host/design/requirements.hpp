@@ -1,0 +1,40 @@
+// What a design must tolerate: the ranges of true delay, plant mass and input gain around
+// nominal, each varied alone with the rest nominal. The robust search requires stability
+// over them, and the flying-qualities report evaluates damping and step responses at their
+// corners.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "closed_loop.hpp"
+#include "margins.hpp"
+
+namespace dpc::design {
+
+struct Requirements {
+    double delay_lo = -2, delay_hi = 2;  ///< [samples] relative to h, fractional included
+    double mass_lo_kg = 8, mass_hi_kg = 15;
+    double gain_lo = 0.5, gain_hi = 2;
+    bool feedforward_too = false;  ///< also better than the comparison with feedforward
+};
+
+/// One property of the real plant off nominal, the others nominal.
+struct OffNominal {
+    enum Kind { Delay, Mass, Gain } kind = Gain;
+    double value = 1;  ///< offset from h [samples], mass [kg] or gain factor [-]
+
+    std::string name() const;  ///< "delay h+2", "mass 15 kg", "input gain 0.5"
+    TruePlant plant(const Design &design, const PlantFamily &family) const;
+};
+
+/// A corner of the requirement (or the nominal plant), with the name the reports use.
+struct Corner {
+    std::string name;
+    OffNominal at;
+};
+
+/// Nominal first, then delay lo and hi, mass lo and hi, input gain lo and hi.
+std::vector<Corner> required_corners(const Requirements &required);
+
+}  // namespace dpc::design

@@ -4,17 +4,19 @@ find_package(nlohmann_json 3.11 REQUIRED)
 
 # Runs a Study, writes its results, reads and writes study files (used by dpc_sim, the
 # benchmarks and the tests).
-add_library(dpc_study STATIC study/simulation.cpp study/report.cpp study/study_file.cpp study/csv_table.cpp)
-target_include_directories(dpc_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/study)
-target_link_libraries(dpc_study PUBLIC dpc::sim dpc::dpc PRIVATE nlohmann_json::nlohmann_json)
-dpc_set_warnings(dpc_study)
-dpc_host_tool(dpc_study)
-
 # Debian's interpreter carries python3-matplotlib; another python3 earlier on PATH may not.
 find_program(DPC_PYTHON_EXECUTABLE NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT DPC_PYTHON_EXECUTABLE)
   find_program(DPC_PYTHON_EXECUTABLE NAMES python3 REQUIRED)
 endif()
+
+add_library(dpc_study STATIC study/simulation.cpp study/report.cpp study/study_file.cpp study/csv_table.cpp
+                             study/plot_script.cpp)
+target_include_directories(dpc_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/study)
+target_link_libraries(dpc_study PUBLIC dpc::sim dpc::dpc PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(dpc_study PRIVATE DPC_PYTHON="${DPC_PYTHON_EXECUTABLE}")
+dpc_set_warnings(dpc_study)
+dpc_host_tool(dpc_study)
 
 # dpc_sim's command line, a library of its own so that the tests parse with it too.
 add_library(dpc_sim_cli STATIC dpc_sim/cli.cpp)
@@ -25,9 +27,7 @@ dpc_host_tool(dpc_sim_cli)
 
 add_executable(dpc_sim dpc_sim/dpc_sim.cpp)
 target_link_libraries(dpc_sim PRIVATE dpc_sim_cli)
-target_compile_definitions(dpc_sim PRIVATE
-  DPC_PYTHON="${DPC_PYTHON_EXECUTABLE}"
-  DPC_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot/plot_paper.py")
+target_compile_definitions(dpc_sim PRIVATE DPC_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/plot/plot_paper.py")
 dpc_set_warnings(dpc_sim)
 
 # The quick start's main job: the paper study with figures into out/paper/.
@@ -53,9 +53,7 @@ dpc_set_warnings(dpc_campaign_lib)
 dpc_host_tool(dpc_campaign_lib)
 add_executable(dpc_campaign campaign/dpc_campaign.cpp)
 target_link_libraries(dpc_campaign PRIVATE dpc_campaign_lib)
-target_compile_definitions(dpc_campaign PRIVATE
-  DPC_PYTHON="${DPC_PYTHON_EXECUTABLE}"
-  DPC_CAMPAIGN_PLOT="${CMAKE_CURRENT_SOURCE_DIR}/plot/plot_campaign.py")
+target_compile_definitions(dpc_campaign PRIVATE DPC_CAMPAIGN_PLOT="${CMAKE_CURRENT_SOURCE_DIR}/plot/plot_campaign.py")
 dpc_set_warnings(dpc_campaign)
 
 # The design engine: gains, exact margins, robust search (sim_host/design/).

@@ -73,6 +73,7 @@ add_executable(dpc_design_tests
   test_design_closed_loop.cpp
   test_design_frequency_response.cpp
   test_design_input_margins.cpp
+  test_design_flying_qualities.cpp
   test_design_gains.cpp
   test_design_margins.cpp
   test_design_search.cpp

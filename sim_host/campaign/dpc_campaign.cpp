@@ -1,7 +1,4 @@
 // dpc_campaign: the Monte Carlo robustness campaign of a study (see --help).
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
@@ -17,9 +14,9 @@
 #include <vector>
 
 #include "campaign.hpp"
+#include "plot_script.hpp"
 #include "sim/paper_study.hpp"
 
-extern char **environ;
 
 namespace fs = std::filesystem;
 using namespace dpc::sim;
@@ -67,14 +64,9 @@ bool parse_long(const std::string &s, long lo, long hi, long &v) {
 }
 
 int plot(const fs::path &dir) {
-    const char *python = std::getenv("DPC_PYTHON");
-    std::string interpreter = python != nullptr ? python : DPC_PYTHON, script = DPC_CAMPAIGN_PLOT, out = dir.string();
-    char *const args[] = {interpreter.data(), script.data(), out.data(), nullptr};
-    pid_t pid = 0;
-    int status = 0;
-    if (posix_spawnp(&pid, interpreter.c_str(), nullptr, nullptr, args, environ) != 0 || waitpid(pid, &status, 0) != pid ||
-        !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        std::fprintf(stderr, "dpc_campaign: error: plotting failed (%s %s)\n", interpreter.c_str(), script.c_str());
+    std::string command;
+    if (!run_plot_script(DPC_CAMPAIGN_PLOT, {dir.string()}, command)) {
+        std::fprintf(stderr, "dpc_campaign: error: plotting failed (%s)\n", command.c_str());
         return kExitWriteFailed;
     }
     return 0;

@@ -30,7 +30,9 @@ dpc_set_warnings(dpc_design_bench)
 # dpc_design, the command (tool/): design files (a study file plus a "design" section),
 # the gains they ask for, the text and JSON reports, the C header.
 add_library(dpc_design_tool STATIC tool/design_file.cpp tool/design_build.cpp tool/design_report.cpp
-                                   tool/config_header.cpp)
+                                   tool/qualities_report.cpp tool/config_header.cpp)
+target_compile_definitions(dpc_design_tool PRIVATE
+  DPC_QUALITIES_PLOT="${CMAKE_CURRENT_SOURCE_DIR}/plot_flying_qualities.py")
 target_include_directories(dpc_design_tool PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tool)
 target_link_libraries(dpc_design_tool PUBLIC dpc_designlib dpc_study dpc::dpc PRIVATE nlohmann_json::nlohmann_json)
 dpc_set_warnings(dpc_design_tool)

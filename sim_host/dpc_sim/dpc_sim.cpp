@@ -1,7 +1,4 @@
 // dpc_sim: a study on the host, by default the paper's Sec. IV study (see --help).
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -10,11 +7,11 @@
 #include <vector>
 
 #include "cli.hpp"
+#include "plot_script.hpp"
 #include "report.hpp"
 #include "simulation.hpp"
 #include "study_file.hpp"
 
-extern char **environ;
 
 namespace fs = std::filesystem;
 using namespace dpc::sim;
@@ -65,17 +62,10 @@ int run_one(const LoadedStudy &study, Precision precision, const fs::path &dir, 
     return 0;
 }
 
-/// Runs the plotting script without a shell (no quoting issues with DIR).
 int plot(const fs::path &dir) {
-    const char *python = std::getenv("DPC_PYTHON");
-    std::string interpreter = python != nullptr ? python : DPC_PYTHON, script = DPC_PLOT_SCRIPT, out = dir.string();
-    char *const args[] = {interpreter.data(), script.data(), out.data(), nullptr};
-    pid_t pid = 0;
-    int status = 0;
-    if (posix_spawnp(&pid, interpreter.c_str(), nullptr, nullptr, args, environ) != 0 || waitpid(pid, &status, 0) != pid ||
-        !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        std::fprintf(stderr, "dpc_sim: error: plotting failed (%s %s); python3-matplotlib installed?\n",
-                     interpreter.c_str(), script.c_str());
+    std::string command;
+    if (!run_plot_script(DPC_PLOT_SCRIPT, {dir.string()}, command)) {
+        std::fprintf(stderr, "dpc_sim: error: plotting failed (%s); python3-matplotlib installed?\n", command.c_str());
         return kExitWriteFailed;
     }
     return 0;

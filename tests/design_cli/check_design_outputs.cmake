@@ -1,5 +1,8 @@
-# dpc_design DESIGN --header --study --report, then: the report JSON has exactly the keys
-# margins.<mode>.{delay_samples, delay_fraction, plant_mass_kg, input_gain, spectral_radius};
+# dpc_design DESIGN --header --study --report --plots, then: the four figures exist; the
+# report JSON has exactly the keys
+# margins.<mode>.{delay_samples, delay_fraction, plant_mass_kg, input_gain, spectral_radius}
+# and the flying qualities' {loop_at_a_time, disk_margin, sensitivity, uniform} (null for a
+# nominally unstable mode) and corners, nominal and the six of the requirements;
 # the header compiles as C99 (-pedantic -Werror) into a program linked with libdpc whose
 # dpc_init accepts it (for the paper design: dpc_config_paper's fields bit for bit); the
 # study file runs in dpc_sim --config.
@@ -12,10 +15,21 @@ file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 string(REPLACE "|" ";" extra_args "${EXTRA_ARGS}")
 execute_process(COMMAND "${DESIGN_EXE}" "${DESIGN}" ${extra_args} --header "${WORK}/design.h" --study "${WORK}/study.json"
-                        --report "${WORK}/report.json"
+                        --report "${WORK}/report.json" --plots "${WORK}/plots"
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "dpc_design exit ${rc}: ${err}")
+endif()
+# The figures of --plots, and the report beside them is --report's.
+foreach(figure bode nyquist sigma steps)
+  if(NOT EXISTS "${WORK}/plots/${figure}.png")
+    message(FATAL_ERROR "--plots wrote no ${figure}.png")
+  endif()
+endforeach()
+file(SHA256 "${WORK}/plots/report.json" plotted)
+file(SHA256 "${WORK}/report.json" reported)
+if(NOT plotted STREQUAL reported)
+  message(FATAL_ERROR "--plots: report.json differs from --report's")
 endif()
 
 # The report's keys, exactly.
@@ -37,8 +51,29 @@ foreach(mode IN LISTS expected_modes)
   if(missing)
     message(FATAL_ERROR "report: no margins.${mode}")
   endif()
-  if(NOT n_keys EQUAL 5)
-    message(FATAL_ERROR "report: margins.${mode} has ${n_keys} keys, expected 5")
+  if(NOT n_keys EQUAL 10)
+    message(FATAL_ERROR "report: margins.${mode} has ${n_keys} keys, expected 10")
+  endif()
+  string(JSON stable GET "${report}" margins ${mode} corners nominal stable)
+  foreach(key loop_at_a_time disk_margin sensitivity uniform)
+    string(JSON type ERROR_VARIABLE missing TYPE "${report}" margins ${mode} ${key})
+    if(missing OR (stable AND NOT type STREQUAL OBJECT) OR (NOT stable AND NOT type STREQUAL NULL))
+      message(FATAL_ERROR "report: margins.${mode}.${key} is ${type}${missing}, nominal stable: ${stable}")
+    endif()
+  endforeach()
+  if(stable)
+    foreach(axis roll pitch yaw)
+      foreach(key gain_margin gain_margin_dB gain_margin_rad_s phase_margin_deg delay_margin_ms gain_crossovers_rad_s)
+        string(JSON type ERROR_VARIABLE missing TYPE "${report}" margins ${mode} loop_at_a_time ${axis} ${key})
+        if(missing)
+          message(FATAL_ERROR "report: no margins.${mode}.loop_at_a_time.${axis}.${key}")
+        endif()
+      endforeach()
+    endforeach()
+  endif()
+  string(JSON n_corners LENGTH "${report}" margins ${mode} corners)
+  if(NOT n_corners EQUAL 7)
+    message(FATAL_ERROR "report: margins.${mode}.corners: ${n_corners} corners, expected nominal and 6")
   endif()
   foreach(key IN LISTS expected_keys)
     string(JSON type ERROR_VARIABLE missing TYPE "${report}" margins ${mode} ${key})

@@ -41,6 +41,11 @@ set_tests_properties(design_cli_unknown_key PROPERTIES
 dpc_design_cli_test(order_too_high 4 ${CMAKE_CURRENT_LIST_DIR}/bad_order.json)
 set_tests_properties(design_cli_order_too_high PROPERTIES
   ENVIRONMENT "EXPECT_STDERR=bad_order.json: controller.predictor_order: ")
+dpc_design_cli_test(plots_without_folder 2 ${DPC_DESIGNS}/paper.json --plots)
+set_tests_properties(design_cli_plots_without_folder PROPERTIES ENVIRONMENT "EXPECT_STDERR=--plots: expected a folder after it")
+dpc_design_cli_test(unwritable_plots 5 ${DPC_DESIGNS}/paper.json --plots /proc/no-such-folder)
+set_tests_properties(design_cli_unwritable_plots PROPERTIES TIMEOUT 600
+  ENVIRONMENT "EXPECT_STDERR=/proc/no-such-folder/loop_response.csv: cannot write")
 dpc_design_cli_test(unwritable_report 5 ${DPC_DESIGNS}/paper.json --report /nonexistent-dir/report.json)
 set_tests_properties(design_cli_unwritable_report PROPERTIES TIMEOUT 600
   ENVIRONMENT "EXPECT_STDERR=/nonexistent-dir/report.json: cannot write")

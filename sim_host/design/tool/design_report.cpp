@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
+#include "qualities_report.hpp"
 #include "report.hpp"
 #include "simulation.hpp"
 
@@ -116,7 +117,7 @@ StudyTracking study_tracking(const DesignFile &f) {
 }
 
 std::string text_report(const DesignFile &f, const BuiltDesign &b, const Margins &margins,
-                        const StudyTracking &tracking) {
+                        const std::vector<FlyingQualities> &qualities, const StudyTracking &tracking) {
     const Design &d = b.design;
     std::string s = "dpc_design " + f.path + "\n";
     s += "  T = " + general(d.sample_period_s) + " s, h = " + std::to_string(d.delay_steps) +
@@ -136,6 +137,7 @@ std::string text_report(const DesignFile &f, const BuiltDesign &b, const Margins
          std::to_string(d.predictor_order + 1) + ")\n\n";
     s += "Exact margins (spectral radius of the closed loop; each property alone, the rest nominal)\n";
     s += margins_text(margins);
+    s += "\n" + qualities_text(qualities);
     s += std::string("\nTracking of the file's study (") + mode_name(d.mode) +
          ", float, last 60 % RMS) phi / theta / psi [deg]: " + fixed(4, tracking.rms_deg[0]) + " / " +
          fixed(4, tracking.rms_deg[1]) + " / " + fixed(4, tracking.rms_deg[2]) +
@@ -143,14 +145,18 @@ std::string text_report(const DesignFile &f, const BuiltDesign &b, const Margins
     return s;
 }
 
-std::string margins_json(const Margins &margins) {
+std::string margins_json(const Margins &margins, const std::vector<FlyingQualities> &qualities) {
     nlohmann::ordered_json modes = nlohmann::ordered_json::object();
-    for (const ModeMargins &mm : margins.modes)
-        modes[mode_name(mm.mode)] = {{"delay_samples", interval_json(mm.delay_samples)},
-                                     {"delay_fraction", interval_json(mm.delay_fraction)},
-                                     {"plant_mass_kg", interval_json(mm.plant_mass_kg)},
-                                     {"input_gain", interval_json(mm.input_gain)},
-                                     {"spectral_radius", mm.rho_nominal}};
+    for (size_t i = 0; i < margins.modes.size(); ++i) {
+        const ModeMargins &mm = margins.modes[i];
+        nlohmann::ordered_json m = {{"delay_samples", interval_json(mm.delay_samples)},
+                                    {"delay_fraction", interval_json(mm.delay_fraction)},
+                                    {"plant_mass_kg", interval_json(mm.plant_mass_kg)},
+                                    {"input_gain", interval_json(mm.input_gain)},
+                                    {"spectral_radius", mm.rho_nominal}};
+        if (i < qualities.size()) m.update(qualities_json(qualities[i]));
+        modes[mode_name(mm.mode)] = m;
+    }
     return nlohmann::ordered_json{{"margins", modes}}.dump(2) + "\n";
 }
 

@@ -1,15 +1,18 @@
 // What dpc_design tells: the text report on stdout (gains and how they were made, poles,
-// the exact margins of every mode, tracking) and the margins as JSON for other tools,
-// with exactly the keys margins.<mode>.{delay_samples, delay_fraction, plant_mass_kg,
-// input_gain, spectral_radius} (mode names as dpc_sim spells them; an interval is
-// [lo, hi], [null, null] when the nominal loop is unstable).
+// the exact margins of every mode, its flying qualities, tracking) and the margins as JSON
+// for other tools: under margins.<mode> (mode names as dpc_sim spells them) the spectral
+// radius margins delay_samples, delay_fraction, plant_mass_kg, input_gain (each [lo, hi],
+// [null, null] when the nominal loop is unstable) and spectral_radius, then the flying
+// qualities' keys (qualities_report.hpp).
 #pragma once
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "design_build.hpp"
 #include "design_file.hpp"
+#include "flying_qualities.hpp"
 #include "margins.hpp"
 
 namespace dpc::design {
@@ -24,8 +27,8 @@ struct StudyTracking {
 StudyTracking study_tracking(const DesignFile &f);
 
 std::string text_report(const DesignFile &f, const BuiltDesign &built, const Margins &margins,
-                        const StudyTracking &tracking);
+                        const std::vector<FlyingQualities> &qualities, const StudyTracking &tracking);
 
-std::string margins_json(const Margins &margins);
+std::string margins_json(const Margins &margins, const std::vector<FlyingQualities> &qualities);
 
 }  // namespace dpc::design

@@ -1,7 +1,9 @@
-// dpc_design DESIGN.json [--header FILE.h] [--study FILE.json] [--report FILE.json] [--robust]
-// Makes the controller a design file asks for, prints its gains, poles, exact margins in
-// every mode and tracking, and writes the C header, the study file and the margins JSON.
+// dpc_design DESIGN.json [--header FILE.h] [--study FILE.json] [--report FILE.json] [--plots DIR] [--robust]
+// Makes the controller a design file asks for, prints its gains, poles, exact margins and
+// flying qualities in every mode and tracking, and writes the C header, the study file,
+// the margins JSON and the figures of its flying qualities.
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -10,6 +12,8 @@
 #include "design_build.hpp"
 #include "design_file.hpp"
 #include "design_report.hpp"
+#include "flying_qualities.hpp"
+#include "qualities_report.hpp"
 #include "margins.hpp"
 #include "robust_search.hpp"
 #include "sim/study_controller.hpp"
@@ -31,18 +35,20 @@ enum Exit {
 };
 
 const char *const kUsageText =
-    "usage: dpc_design DESIGN.json [--header FILE.h] [--study FILE.json] [--report FILE.json] [--robust]\n"
+    "usage: dpc_design DESIGN.json [--header FILE.h] [--study FILE.json] [--report FILE.json] [--plots DIR]\n"
+    "                  [--robust]\n"
     "  Makes the controller of a design file (a study file with a \"design\" section), prints its gains,\n"
-    "  poles, exact margins in every mode and tracking; --header writes a C99 header with a\n"
-    "  static const dpc_config_t, --study a study file for dpc_sim --config, --report the margins as\n"
-    "  JSON; --robust first searches the design choices for the best tracking within\n"
-    "  design.required_margins.\n"
+    "  poles, exact margins and flying qualities (margins at the plant input, damping, step responses)\n"
+    "  in every mode and tracking; --header writes a C99 header with a static const dpc_config_t,\n"
+    "  --study a study file for dpc_sim --config, --report the margins as JSON, --plots the figures of\n"
+    "  the design's mode (Bode, Nyquist, sigma, step responses) into DIR; --robust first searches the\n"
+    "  design choices for the best tracking within design.required_margins.\n"
     "  Exit status: 0 done; 2 command line; 3 design file unreadable or wrong (the message names the\n"
     "  key); 4 design cannot be made or is rejected by dpc_init; 5 output not writable; 6 --robust\n"
     "  found no design meeting the required margins.\n";
 
 struct Options {
-    std::string design, header, study, report;
+    std::string design, header, study, report, plots;
     bool robust = false;
     bool help = false;
 };
@@ -54,9 +60,9 @@ std::string parse(const std::vector<std::string> &args, Options &o) {
             o.help = true;
         } else if (a == "--robust") {
             o.robust = true;
-        } else if (a == "--header" || a == "--study" || a == "--report") {
-            if (i + 1 >= args.size()) return a + ": expected a file name after it";
-            std::string &target = a == "--header" ? o.header : a == "--study" ? o.study : o.report;
+        } else if (a == "--header" || a == "--study" || a == "--report" || a == "--plots") {
+            if (i + 1 >= args.size()) return a + (a == "--plots" ? ": expected a folder after it" : ": expected a file name after it");
+            std::string &target = a == "--header" ? o.header : a == "--study" ? o.study : a == "--report" ? o.report : o.plots;
             if (!target.empty()) return a + ": given twice";
             target = args[++i];
         } else if (!a.empty() && a[0] == '-') {
@@ -162,7 +168,8 @@ int run(const Options &o) {
         std::fprintf(stderr, "%s: margins: %s\n", o.design.c_str(), margins.error.c_str());
         return kBadDesign;
     }
-    std::fputs(text_report(f, built, margins, study_tracking(f)).c_str(), stdout);
+    const std::vector<FlyingQualities> qualities = flying_qualities_all_modes(built.design, family, f.required);
+    std::fputs(text_report(f, built, margins, qualities, study_tracking(f)).c_str(), stdout);
     dpc_config_t cfg;
     sim::study_controller_config(f.study.study, cfg);  // accepted by build_design already
     const struct {
@@ -170,11 +177,21 @@ int run(const Options &o) {
         std::string text;
     } outputs[] = {{o.header, o.header.empty() ? "" : config_header(cfg, o.design, "")},
                    {o.study, o.study.empty() ? "" : sim::study_to_json(f.study)},
-                   {o.report, o.report.empty() ? "" : margins_json(margins)}};
+                   {o.report, o.report.empty() ? "" : margins_json(margins, qualities)}};
     for (const auto &out : outputs) {
         if (out.path.empty()) continue;
         if (!write_file(out.path, out.text)) {
             std::fprintf(stderr, "%s: cannot write the file\n", out.path.c_str());
+            return kCannotWrite;
+        }
+    }
+    if (!o.plots.empty()) {
+        std::error_code ec;
+        std::filesystem::create_directories(o.plots, ec);
+        const FlyingQualities &own = qualities[static_cast<size_t>(built.design.mode)];
+        error = write_quality_plots(o.plots, own, margins_json(margins, qualities), f.path);
+        if (!error.empty()) {
+            std::fprintf(stderr, "%s: %s\n", o.plots.c_str(), error.c_str());
             return kCannotWrite;
         }
     }

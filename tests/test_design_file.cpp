@@ -142,7 +142,7 @@ TEST_CASE("design-file mistakes are refused with a message naming the file and t
 TEST_CASE("robust.json is the robust search's design that test_design_robust.cpp simulates at the edges") {
     const dd::BuiltDesign b = built_from(kDesigns + "robust.json");
     dd::DesignChoice c;  // the same rounded choice as test_design_robust.cpp
-    c.k_scale = {{1.0264, 1.1313, 3.4581}};
+    c.scale_rows({{1.0264, 1.1313, 3.4581}});
     c.observer_eigenvalue = {{0.98015, 0.99674, 0.98224}};
     c.omega0_rad_s = 0.3296;
     c.predictor_order = 0;

@@ -17,7 +17,7 @@ namespace {
 
 ParamsD robust_design() {
     dd::DesignChoice c;
-    c.k_scale = {{1.0264, 1.1313, 3.4581}};
+    c.scale_rows({{1.0264, 1.1313, 3.4581}});
     c.observer_eigenvalue = {{0.98015, 0.99674, 0.98224}};
     c.omega0_rad_s = 0.3296;
     c.predictor_order = 0;

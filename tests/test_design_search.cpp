@@ -13,18 +13,21 @@ using namespace dpc;
 using namespace dpc::test;
 namespace dd = dpc::design;
 
-TEST_CASE("design_from_choice scales K by rows, places the observer, and names an invalid choice") {
+TEST_CASE("design_from_choice scales K's angle and rate gains per row, places the observer, and names an invalid choice") {
     const ParamsD paper = paper_params();
     dd::DesignChoice c;
-    c.k_scale = {{0.5, 1, 2}};
+    c.angle_gain_scale = {{0.5, 1, 2}};
+    c.rate_gain_scale = {{0.25, 1, 3}};
     c.observer_eigenvalue = {{0.9, 0.95, 0.99}};
     c.omega0_rad_s = 0.5;
     c.predictor_order = 1;
     c.filter_pole = 0.97;
     ParamsD d;
     REQUIRE(dd::design_from_choice(paper, c, d) == "");
-    CHECK(max_abs_diff(d.K.row(0), 0.5 * paper.K.row(0)) == 0.0);
-    CHECK(max_abs_diff(d.K.row(2), 2 * paper.K.row(2)) == 0.0);
+    CHECK(max_abs_diff(d.K.row(0).head<3>(), 0.5 * paper.K.row(0).head<3>()) == 0.0);
+    CHECK(max_abs_diff(d.K.row(0).tail<3>(), 0.25 * paper.K.row(0).tail<3>()) == 0.0);
+    CHECK(max_abs_diff(d.K.row(2).head<3>(), 2 * paper.K.row(2).head<3>()) == 0.0);
+    CHECK(max_abs_diff(d.K.row(2).tail<3>(), 3 * paper.K.row(2).tail<3>()) == 0.0);
     CHECK((Eigen::Matrix3d::Identity() - d.L * d.B).diagonal().isApprox(Eigen::Vector3d(0.9, 0.95, 0.99), 1e-13));
     CHECK(d.filter_pole == 0.97);
     CHECK(d.mode == Mode::Proposed);
@@ -55,6 +58,6 @@ TEST_CASE("a search on a tiny budget records every design it visits") {
     CHECK(r.visited[0].delay_margin >= 2);
     CHECK(r.spectral_radii > 0);
     const std::string csv = dd::visited_csv(r);
-    CHECK(csv.rfind("stage,k_scale_roll,", 0) == 0);
+    CHECK(csv.rfind("stage,angle_gain_roll,", 0) == 0);
     CHECK(std::count(csv.begin(), csv.end(), '\n') == 5);
 }

@@ -139,7 +139,9 @@ int run_robust(const char *csv_path) {
     const Design paper = paper_design();
     Design corrected = paper;
     corrected.mode = Mode::Corrected;
-    const SearchResult r = robust_search(paper, paper, corrected, PlantFamily{}, Requirements{}, SearchSettings{});
+    SearchSettings settings;
+    settings.on_progress = [](const SearchProgress &p) { std::fprintf(stderr, "%s\n", progress_line(p).c_str()); };
+    const SearchResult r = robust_search(paper, paper, corrected, PlantFamily{}, Requirements{}, settings);
     std::FILE *csv = std::fopen(csv_path, "w");
     if (csv == nullptr || std::fputs(visited_csv(r).c_str(), csv) < 0 || std::fclose(csv) != 0) {
         std::fprintf(stderr, "cannot write %s\n", csv_path);
@@ -154,9 +156,7 @@ int run_robust(const char *csv_path) {
                 b.failed_check.empty() ? "" : ", fails at ", b.failed_check.c_str());
     print_tracking("best", b.plain, b.feedforward);
     const DesignChoice &c = b.choice;
-    std::printf("  K row scales %.17g %.17g %.17g\n  observer mu %.17g %.17g %.17g\n  omega0 %.17g  r %d  filter pole %.17g\n",
-                c.k_scale[0], c.k_scale[1], c.k_scale[2], c.observer_eigenvalue[0], c.observer_eigenvalue[1],
-                c.observer_eigenvalue[2], c.omega0_rad_s, c.predictor_order, c.filter_pole);
+    std::fputs(choice_text(c, "  ").c_str(), stdout);
     Design best;
     design_from_choice(paper, c, best);
     std::printf("  K =\n");

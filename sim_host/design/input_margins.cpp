@@ -272,7 +272,7 @@ UniformMargins uniform_margins(const GridResponse &grid, const Evaluator &at, do
     return m;
 }
 
-DiskMargin disk_margin(const GridResponse &grid, const Evaluator &at) {
+DiskMargin disk_margin_on(const GridResponse &grid, const Evaluator &at) {
     auto balanced = [](const Mat3c &L) { return Mat3c(input_sensitivity(L) - 0.5 * Mat3c::Identity()); };
     // A coarse bound on the grid, warm-started frequency to frequency, locates the peak.
     std::vector<double> coarse(grid.loop.size());
@@ -334,6 +334,11 @@ Complex loop_at_a_time(const Mat3c &L, int i) {
     return L(i, i) - (out_of * closed.inverse() * into)(0);
 }
 
+DiskMargin input_disk_margin(const InputLoopResponse &response, const GridResponse &grid) {
+    int evaluations = 0;
+    return disk_margin_on(grid, Evaluator(response, evaluations));
+}
+
 Mat3c input_sensitivity(const Mat3c &L) { return (Mat3c::Identity() + L).inverse(); }
 
 void disk_factors(double alpha, double &gain_lo, double &gain_hi, double &phase_deg) {
@@ -350,7 +355,7 @@ InputMargins input_margins(const InputLoopResponse &response, const GridResponse
     m.sensitivity = peak_of(grid, at, [](const Mat3c &L) { return sigma_max(input_sensitivity(L)); });
     m.complementary_sensitivity = peak_of(
         grid, at, [](const Mat3c &L) { return sigma_max(Mat3c(Mat3c::Identity() - input_sensitivity(L))); });
-    m.disk = disk_margin(grid, at);
+    m.disk = disk_margin_on(grid, at);
     return m;
 }
 

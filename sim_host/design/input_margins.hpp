@@ -105,6 +105,9 @@ GridResponse grid_response(const InputLoopResponse &response, int delay_steps, i
 /// Every margin of the header from the grid's response (refining off the grid).
 InputMargins input_margins(const InputLoopResponse &response, const GridResponse &grid);
 
+/// The disk margin alone (what the robust search requires).
+DiskMargin input_disk_margin(const InputLoopResponse &response, const GridResponse &grid);
+
 /// The scalar loop of channel i with the other two closed.
 std::complex<double> loop_at_a_time(const Mat3c &L, int channel);
 

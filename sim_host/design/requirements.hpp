@@ -17,6 +17,11 @@ struct Requirements {
     double mass_lo_kg = 8, mass_hi_kg = 15;
     double gain_lo = 0.5, gain_hi = 2;
     bool feedforward_too = false;  ///< also better than the comparison with feedforward
+    /// [-] damping: the slowest mode's spectral radius at most this at every check point
+    /// (1: stable is enough; 0.998 is a time constant of 5 s at T = 0.01 s).
+    double slowest_spectral_radius = 1;
+    double disk_margin = 0;  ///< [-] the multi-loop disk margin at the input, nominal, at least this
+    bool feedforward_not_worse = false;  ///< with feedforward, no axis tracks worse than without it
 };
 
 /// One property of the real plant off nominal, the others nominal.

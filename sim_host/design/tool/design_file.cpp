@@ -1,5 +1,6 @@
 #include "design_file.hpp"
 
+#include <array>
 #include <fstream>
 #include <sstream>
 #include <tuple>
@@ -72,7 +73,45 @@ void read_required(const json &j, Requirements &r) {
         if (!(r.gain_lo > 0)) fail(o.key_path("input_gain") + "[0]", "expected a gain factor > 0");
     }
     if (const json *v = o.find("feedforward_too")) r.feedforward_too = boolean(*v, o.key_path("feedforward_too"));
+    if (const json *v = o.find("feedforward_not_worse"))
+        r.feedforward_not_worse = boolean(*v, o.key_path("feedforward_not_worse"));
+    if (const json *v = o.find("slowest_spectral_radius"))
+        r.slowest_spectral_radius = number_in(*v, o.key_path("slowest_spectral_radius"), 0, 1, true, false,
+                                              "a spectral radius in (0, 1]");
+    if (const json *v = o.find("disk_margin"))
+        r.disk_margin = number_in(*v, o.key_path("disk_margin"), 0, 2, false, true, "a disk margin in [0, 2)");
     o.finish();
+}
+
+/// Three numbers, each through `read`.
+template <typename Read>
+std::array<double, 3> triple(const json &j, const std::string &where, const Read &read) {
+    if (!j.is_array() || j.size() != 3)
+        fail(where, "expected 3 numbers (one per axis), got " + (j.is_array() ? std::to_string(j.size()) + " entries" : type_name(j)));
+    std::array<double, 3> a{};
+    for (size_t i = 0; i < 3; ++i) a[i] = read(j[i], where + "[" + std::to_string(i) + "]");
+    return a;
+}
+
+DesignChoice read_choice(const json &j, const std::string &where) {
+    Object o(j, where);
+    DesignChoice c;
+    auto factor = [](const json &v, const std::string &w) { return positive(v, w); };
+    auto eigenvalue = [](const json &v, const std::string &w) {
+        return number_in(v, w, -1, 1, true, true, "a real eigenvalue mu with |mu| < 1");
+    };
+    c.angle_gain_scale = triple(o.require("angle_gain_scale", "the factors on K's angle gains, one per axis"),
+                                o.key_path("angle_gain_scale"), factor);
+    c.rate_gain_scale = triple(o.require("rate_gain_scale", "the factors on K's rate gains, one per axis"),
+                               o.key_path("rate_gain_scale"), factor);
+    c.observer_eigenvalue = triple(o.require("observer_eigenvalues", "the eigenvalues of I - L B, one per axis"),
+                                   o.key_path("observer_eigenvalues"), eigenvalue);
+    c.omega0_rad_s = positive(o.require("omega0_rad_s", "the predictor pole [rad/s]"), o.key_path("omega0_rad_s"));
+    c.predictor_order = static_cast<int>(integer_in(o.require("predictor_order", "r"), o.key_path("predictor_order"), 0, 16));
+    c.filter_pole = number_in(o.require("filter_pole", "the robustness filter pole"), o.key_path("filter_pole"), 0, 1,
+                              false, true, "a pole in [0, 1)");
+    o.finish();
+    return c;
 }
 
 void read_search(const json &j, SearchSettings &s) {
@@ -82,6 +121,11 @@ void read_search(const json &j, SearchSettings &s) {
     if (const json *v = o.find("compass_max_evaluations"))
         s.compass_max_evaluations = static_cast<int>(integer_in(*v, o.key_path("compass_max_evaluations"), 0, 100000));
     if (const json *v = o.find("seed")) s.seed = static_cast<unsigned>(integer_in(*v, o.key_path("seed"), 0, 4294967295L));
+    if (const json *v = o.find("seeds")) {
+        if (!v->is_array()) fail(o.key_path("seeds"), "expected an array of design choices, got " + type_name(*v));
+        for (size_t i = 0; i < v->size(); ++i)
+            s.seeds.push_back(read_choice((*v)[i], o.key_path("seeds") + "[" + std::to_string(i) + "]"));
+    }
     o.finish();
 }
 

@@ -7,11 +7,16 @@
 //     "description": "...",                       optional
 //     "lqr": {"Q": 6x6 or [6], "R": 3x3 or [3]}, K by discrete LQR; else controller.K as given
 //     "observer_eigenvalues": [mu1, mu2, mu3],    L with eig(I - L B) = mu; else controller.L
-//     "required_margins": {                       what --robust must meet (default: the issue's)
+//     "required_margins": {                       what --robust must meet (requirements.hpp)
 //       "delay_samples": [lo, hi],                [samples] true delay - h, fractional included
 //       "plant_mass_kg": [lo, hi], "input_gain": [lo, hi],
-//       "feedforward_too": false},
-//     "search": {"latin_hypercube_samples": N, "compass_max_evaluations": N, "seed": N}
+//       "slowest_spectral_radius": 1,             damping: rho at most this at every check point
+//       "disk_margin": 0,                         the multi-loop disk margin at the input, at least
+//       "feedforward_too": false, "feedforward_not_worse": false},
+//     "search": {"latin_hypercube_samples": N, "compass_max_evaluations": N, "seed": N,
+//                "seeds": [{"angle_gain_scale": [3], "rate_gain_scale": [3],
+//                           "observer_eigenvalues": [3], "omega0_rad_s": w, "predictor_order": r,
+//                           "filter_pole": p}, ...]}     designs the search starts from too
 //   }
 // The predictor (controller.predictor_order, controller.omega0_rad_s) and the robustness
 // filter (controller.filter_pole) are the study's own keys.

@@ -99,25 +99,28 @@ std::string robust_design(DesignFile &f, const BuiltDesign &built, std::string &
     Design comparison = base;
     comparison.mode = Mode::Corrected;
     const PlantFamily family{f.study.study.model, f.study.study.discretization};
-    const SearchResult r = robust_search(base, base, comparison, family, f.required, f.search);
-    char line[400];
+    SearchSettings settings = f.search;
+    settings.on_progress = [](const SearchProgress &p) { std::fprintf(stderr, "%s\n", progress_line(p).c_str()); };
+    const SearchResult r = robust_search(base, base, comparison, family, f.required, settings);
+    const Requirements &q = f.required;
+    char damping[64] = "", disk[64] = "";
+    if (q.slowest_spectral_radius < 1) std::snprintf(damping, sizeof damping, ", slowest rho <= %g", q.slowest_spectral_radius);
+    if (q.disk_margin > 0) std::snprintf(disk, sizeof disk, ", disk margin >= %g", q.disk_margin);
+    char line[600];
     std::snprintf(line, sizeof line,
-                  "Robust search (design.required_margins: delay h%+g .. h%+g, mass %g .. %g kg, input gain %g .. %g)\n"
-                  "  %zu designs visited, %d spectral radii, %.1f s; last-60 %% RMS of the paper scenario "
+                  "Robust search (design.required_margins: delay h%+g .. h%+g, mass %g .. %g kg, input gain %g .. %g%s%s%s%s)\n"
+                  "  %zu designs visited, %d spectral radii, %d disk margins, %.1f s; last-60 %% RMS of the paper scenario "
                   "phi / theta / psi [deg]:\n",
-                  f.required.delay_lo, f.required.delay_hi, f.required.mass_lo_kg, f.required.mass_hi_kg,
-                  f.required.gain_lo, f.required.gain_hi, r.visited.size(), r.spectral_radii, r.seconds);
+                  q.delay_lo, q.delay_hi, q.mass_lo_kg, q.mass_hi_kg, q.gain_lo, q.gain_hi,
+                  damping, disk,
+                  q.feedforward_too ? ", feedforward too" : "", q.feedforward_not_worse ? ", feedforward not worse" : "",
+                  r.visited.size(), r.spectral_radii, r.disk_margins, r.seconds);
     summary = line;
     summary += tracking_text("the file's design", r.reference_plain, r.reference_feedforward);
     summary += tracking_text("corrected, its gains", r.comparison_plain, r.comparison_feedforward);
     summary += tracking_text(r.found ? "best (meets all)" : "best (INFEASIBLE)", r.best.plain, r.best.feedforward);
     const DesignChoice &c = r.best.choice;
-    std::snprintf(line, sizeof line,
-                  "  choice: K row factors %.17g %.17g %.17g; observer eigenvalues %.17g %.17g %.17g;\n"
-                  "          omega0 %.17g rad/s, r %d, filter pole %.17g\n\n",
-                  c.k_scale[0], c.k_scale[1], c.k_scale[2], c.observer_eigenvalue[0], c.observer_eigenvalue[1],
-                  c.observer_eigenvalue[2], c.omega0_rad_s, c.predictor_order, c.filter_pole);
-    summary += line;
+    summary += "  choice:\n" + choice_text(c, "    ") + "\n";
     if (!r.found)
         return f.path + ": design.required_margins: no design found that meets them and beats corrected on every axis" +
                (r.best.failed_check.empty() ? "" : " (the best fails at " + r.best.failed_check + ")");

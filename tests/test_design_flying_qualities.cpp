@@ -4,7 +4,8 @@
 //  - the metrics of known curves (first order: rise tau ln 9, 2 % settling tau ln 50; second
 //    order: overshoot e^(-zeta pi / sqrt(1 - zeta^2)));
 //  - a simulated step's late decay is the modulus of a pole of the closed-loop matrix;
-//  - which corners are stable agrees with the spectral-radius margins' intervals.
+//  - which corners are stable agrees with the spectral-radius margins' intervals;
+//  - the paper scenario's error is the sum of its parts from the reference and the disturbance.
 #include <doctest/doctest.h>
 
 #include <Eigen/Eigenvalues>
@@ -16,7 +17,9 @@
 #include "damping.hpp"
 #include "flying_qualities.hpp"
 #include "margins.hpp"
+#include "robust_search.hpp"
 #include "step_response.hpp"
+#include "tracking.hpp"
 #include "support/design_fixture.hpp"
 
 using namespace dpc;
@@ -144,4 +147,38 @@ TEST_CASE("the corners' stability agrees with the spectral radius margins") {
             if (q.corners[i].stable) CHECK_FALSE(q.corners[i].steps[0].metrics.diverged);
         }
     }
+}
+
+TEST_CASE("the paper scenario's error splits by superposition, and feedforward leaves the disturbance part alone") {
+    // The robust design (robust.json's choice): its pitch errors from the reference and from
+    // the disturbance share the frequency 0.001 pi per sample and nearly cancel, which is why
+    // feedforward, removing the reference part, makes its pitch worse.
+    dd::DesignChoice c;
+    c.scale_rows({{1.0264, 1.1313, 3.4581}});
+    c.observer_eigenvalue = {{0.98015, 0.99674, 0.98224}};
+    c.omega0_rad_s = 0.3296;
+    c.predictor_order = 0;
+    c.filter_pole = 0.99062;
+    ParamsD robust;
+    REQUIRE(dd::design_from_choice(paper_params(), c, robust) == "");
+    for (const ParamsD &p : {paper_params(), robust}) {
+        const dd::TrackingSplit s = dd::paper_scenario_split(p);
+        REQUIRE_FALSE(s.diverged);
+        for (size_t a = 0; a < 3; ++a) {
+            CAPTURE(a);
+            auto whole = [&](const dd::Tracking &r, double corr) {
+                const double x = r.rms_deg[a], y = s.disturbance_alone.rms_deg[a];
+                return std::sqrt(x * x + y * y + 2 * corr * x * y);
+            };
+            CHECK(s.both.rms_deg[a] == doctest::Approx(whole(s.reference_alone, s.correlation[a])).epsilon(1e-9));
+            CHECK(s.both_feedforward.rms_deg[a] ==
+                  doctest::Approx(whole(s.reference_alone_feedforward, s.correlation_feedforward[a])).epsilon(1e-9));
+            CHECK(s.both.rms_deg[a] == doctest::Approx(dd::paper_scenario_tracking(p, false).rms_deg[a]).epsilon(1e-15));
+            CHECK(s.reference_alone_feedforward.rms_deg[a] < 0.1 * s.reference_alone.rms_deg[a]);  // feedforward works
+        }
+    }
+    const dd::TrackingSplit r = dd::paper_scenario_split(robust);
+    CHECK(r.correlation[1] < -0.9);
+    CHECK(r.both_feedforward.rms_deg[1] > r.both.rms_deg[1]);
+    CHECK(r.both_feedforward.rms_deg[1] == doctest::Approx(r.disturbance_alone.rms_deg[1]).epsilon(0.01));
 }

@@ -89,3 +89,29 @@ TEST_CASE("the transfer-function form of the loop equals its state-space model's
         }
     }
 }
+
+TEST_CASE("proposed mode's loop is corrected mode's with the disturbance observer's loop around it") {
+    // L = (I - Q)^-1 (L_c + Q) against the nominal plant (frequency_response.hpp's derivation).
+    for (double filter_pole : {0.0, 0.95}) {
+        for (double order : {0, 2}) {
+            ParamsD p = paper_params(Mode::Proposed);
+            p.filter_pole = filter_pole;
+            p.predictor_order = static_cast<int>(order);
+            ParamsD c = p;
+            c.mode = Mode::Corrected;
+            dd::InputLoopResponse proposed, corrected;
+            REQUIRE(proposed.build(p, dd::nominal_plant(p)) == "");
+            REQUIRE(corrected.build(c, dd::nominal_plant(c)) == "");
+            for (double omega : {0.05, 0.7, 3.0, 10.0, 47.0, 200.0}) {
+                CAPTURE(filter_pole);
+                CAPTURE(order);
+                CAPTURE(omega);
+                const dd::Mat3c Q = proposed.disturbance_loop(omega);
+                const dd::Mat3c composed = (dd::Mat3c::Identity() - Q).inverse() * (corrected.at(omega) + Q);
+                const dd::Mat3c direct = proposed.at(omega);
+                CHECK((composed - direct).norm() <= 1e-9 * direct.norm());
+                CHECK(Q.norm() > 1e-3);  // the observer's loop is there to see
+            }
+        }
+    }
+}

@@ -16,6 +16,14 @@ using Mat36c = Eigen::Matrix<Complex, 3, 6>;
 
 constexpr int kMaxOrder = 16;
 
+/// q(z) = 1 + (z - 1) C_p (zI - A_p)^-1 B_p: the predictor's transfer from dhat to Dhat.
+Complex predictor_transfer(Complex z, const Eigen::MatrixXd &A, const Eigen::VectorXd &B, const Eigen::RowVectorXd &C) {
+    const Eigen::Index terms = A.rows();
+    const Eigen::MatrixXcd resolvent = z * Eigen::MatrixXcd::Identity(terms, terms) - A.cast<Complex>();
+    return 1.0 + (z - 1.0) * (C.cast<Complex>() * resolvent.partialPivLu().solve(B.cast<Complex>().eval()))(0);
+}
+
+
 /// A signal as a linear function of the measured state x and the command v: a x + b v.
 template <int Rows>
 struct Linear {
@@ -57,6 +65,16 @@ std::string InputLoopResponse::build(const Design &design, const TruePlant &plan
 
 double InputLoopResponse::nyquist_rad_s() const { return M_PI / design_.sample_period_s; }
 
+Mat3c InputLoopResponse::disturbance_loop(double omega_rad_s) const {
+    const Design &d = design_;
+    if (d.mode != Mode::Proposed) return Mat3c::Zero();
+    const double wT = omega_rad_s * d.sample_period_s;
+    const Complex z = std::polar(1.0, wT), z_h = std::polar(1.0, -d.delay_steps * wT);
+    const Mat3c LB = (d.L * d.B).cast<Complex>();
+    const Mat3c observer = ((z - 1.0) * Mat3c::Identity() + LB).partialPivLu().solve(LB);
+    return predictor_transfer(z, predictor_A_, predictor_B_, predictor_C_) * z_h * observer;
+}
+
 Mat3c InputLoopResponse::at(double omega_rad_s) const {
     const Design &d = design_;
     const Mode m = d.mode;
@@ -74,10 +92,7 @@ Mat3c InputLoopResponse::at(double omega_rad_s) const {
     }
     Linear<3> Dhat = dhat;  // (3b); dob-hold: the estimate itself
     if (m == Mode::Proposed) {
-        const Eigen::Index terms = predictor_A_.rows();
-        const Eigen::MatrixXcd resolvent = z * Eigen::MatrixXcd::Identity(terms, terms) - predictor_A_.cast<Complex>();
-        const Complex q = 1.0 + (z - 1.0) * (predictor_C_.cast<Complex>() *
-                                             resolvent.partialPivLu().solve(predictor_B_.cast<Complex>().eval()))(0);
+        const Complex q = predictor_transfer(z, predictor_A_, predictor_B_, predictor_C_);
         Dhat.a *= q;
         Dhat.b *= q;
     } else if (m != Mode::DobHold) {

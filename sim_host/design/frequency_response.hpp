@@ -42,6 +42,16 @@ public:
     /// L(e^{jwT}) at w [rad/s], 0 < w <= Nyquist. Safe to call from several threads at once.
     Mat3c at(double omega_rad_s) const;
 
+    /// The disturbance observer's own loop in proposed mode, Q(e^{jwT}) = q(z) [(z - 1) I + L B]^-1
+    /// L B z^-h (3 x 3, diagonal when L B is): against the nominal plant dhat = Q_obs z^-h (w - v),
+    /// so Dhat = Q (w - v), and the law and the horizon (whose input is v + Dhat = -K chi) give
+    ///   L = (I - Q)^-1 (L_c + Q),   I + k L = (I - Q)^-1 [I + k L_c + (k - 1) Q],
+    /// with L_c the loop of corrected mode (the same K, filter and horizon). At k = 1 the DOB
+    /// drops out of the return difference: nominal stability is corrected mode's. Off nominal,
+    /// where L_c has rolled off, the DOB loop alone loses stability at k = 1 + 1/|Q| where
+    /// Q crosses -180 deg. Zero in the modes without a disturbance prediction.
+    Mat3c disturbance_loop(double omega_rad_s) const;
+
     double sample_period_s() const { return design_.sample_period_s; }
     double nyquist_rad_s() const;  ///< pi / T
     int delay_steps() const { return design_.delay_steps; }

@@ -272,6 +272,30 @@ UniformMargins uniform_margins(const GridResponse &grid, const Evaluator &at, do
     return m;
 }
 
+std::array<DisturbanceLoopBound, 3> disturbance_loop_bounds(const InputLoopResponse &response, const GridResponse &grid) {
+    std::array<DisturbanceLoopBound, 3> bounds{};
+    for (int axis = 0; axis < 3; ++axis) {
+        auto Q = [&](double w) { return response.disturbance_loop(w)(axis, axis); };
+        double previous = Q(grid.omega_rad_s.front()).imag();
+        for (size_t i = 1; i < grid.omega_rad_s.size(); ++i) {
+            const double current = Q(grid.omega_rad_s[i]).imag();
+            if ((previous > 0) != (current > 0)) {
+                const double w = refine_root([&](double omega) { return Q(omega).imag(); }, grid.omega_rad_s[i - 1],
+                                             grid.omega_rad_s[i], previous, current);
+                if (Q(w).real() < 0) {
+                    DisturbanceLoopBound &b = bounds[static_cast<size_t>(axis)];
+                    b.frequency_rad_s = w;
+                    b.magnitude = std::abs(Q(w));
+                    b.gain_bound = 1 + 1 / b.magnitude;
+                    break;
+                }
+            }
+            previous = current;
+        }
+    }
+    return bounds;
+}
+
 DiskMargin disk_margin_on(const GridResponse &grid, const Evaluator &at) {
     auto balanced = [](const Mat3c &L) { return Mat3c(input_sensitivity(L) - 0.5 * Mat3c::Identity()); };
     // A coarse bound on the grid, warm-started frequency to frequency, locates the peak.
@@ -352,6 +376,7 @@ InputMargins input_margins(const InputLoopResponse &response, const GridResponse
     const Evaluator at(response, m.evaluations);
     for (int i = 0; i < 3; ++i) m.channels[static_cast<size_t>(i)] = channel_margins(grid, at, i);
     m.uniform = uniform_margins(grid, at, response.sample_period_s());
+    m.disturbance_loop = disturbance_loop_bounds(response, grid);
     m.sensitivity = peak_of(grid, at, [](const Mat3c &L) { return sigma_max(input_sensitivity(L)); });
     m.complementary_sensitivity = peak_of(
         grid, at, [](const Mat3c &L) { return sigma_max(Mat3c(Mat3c::Identity() - input_sensitivity(L))); });

@@ -81,8 +81,17 @@ struct UniformMargins {
     double delay_more_samples = std::numeric_limits<double>::infinity();  ///< [samples] delay added
 };
 
+/// Where an axis's disturbance-observer loop Q_ii (proposed mode, frequency_response.hpp)
+/// first crosses -180 deg: that loop alone loses stability at the gain factor 1 + 1/|Q_ii|.
+struct DisturbanceLoopBound {
+    double frequency_rad_s = kNoFrequency;  ///< NaN: it does not cross (other modes: no loop)
+    double magnitude = 0;                   ///< |Q_ii| there
+    double gain_bound = std::numeric_limits<double>::infinity();  ///< 1 + 1/|Q_ii|
+};
+
 struct InputMargins {
     std::array<LoopAtATime, 3> channels;  ///< u1 (roll), u2 (pitch), u3 (yaw)
+    std::array<DisturbanceLoopBound, 3> disturbance_loop;  ///< per axis
     DiskMargin disk;
     Peak sensitivity;               ///< Ms
     Peak complementary_sensitivity; ///< Mt

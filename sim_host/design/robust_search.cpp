@@ -28,52 +28,64 @@ constexpr int kAngle = 0, kRate = 3, kObserver = 6, kFilter = 9, kOmega = 10;  /
 struct Box {
     double lo, hi;  // of the log coordinate
 };
-const Box kGainBox{std::log(0.05), std::log(20.0)};    // gain factor
-const Box kObserverBox{std::log(2e-4), std::log(0.1)};  // 1 - mu
-const Box kFilterBox{std::log(1e-3), 0.0};             // 1 - p
-const Box kOmegaBox{std::log(0.03), std::log(3.0)};     // omega0 [rad/s]
-
-const Box &box(int i) {
-    if (i < kObserver) return kGainBox;
-    if (i < kFilter) return kObserverBox;
-    return i == kFilter ? kFilterBox : kOmegaBox;
-}
 
 struct Point {
     std::array<double, kContinuous> u{};  // in [0, 1]
     int order = 2;
 };
 
-double from_unit(int i, double u) { return std::exp(box(i).lo + u * (box(i).hi - box(i).lo)); }
-double to_unit(int i, double value) {
-    return std::clamp((std::log(value) - box(i).lo) / (box(i).hi - box(i).lo), 0.0, 1.0);
-}
-
-DesignChoice choice_at(const Point &p) {
-    DesignChoice c;
-    for (size_t i = 0; i < 3; ++i) {
-        c.angle_gain_scale[i] = from_unit(kAngle + static_cast<int>(i), p.u[kAngle + i]);
-        c.rate_gain_scale[i] = from_unit(kRate + static_cast<int>(i), p.u[kRate + i]);
-        c.observer_eigenvalue[i] = 1 - from_unit(kObserver + static_cast<int>(i), p.u[kObserver + i]);
+/// The search box and the map between its unit cube and design choices. A damping
+/// requirement rho <= rho_max bounds the observer, filter and predictor poles themselves
+/// (each is a pole of the nominal closed loop, which separates), so the box starts there.
+class Coordinates {
+public:
+    Coordinates(const Requirements &required, double sample_period_s) {
+        const double slowest = std::min(1.0, required.slowest_spectral_radius);
+        gain_ = {std::log(0.05), std::log(20.0)};
+        observer_ = {std::log(std::max(2e-4, 1 - slowest)), std::log(0.1)};  // 1 - mu
+        filter_ = {std::log(std::max(1e-3, 1 - slowest)), 0.0};           // 1 - p
+        omega_ = {std::log(std::max(0.03, (1 - slowest) / sample_period_s)), std::log(3.0)};  // omega0 [rad/s]
     }
-    c.filter_pole = 1 - from_unit(kFilter, p.u[kFilter]);
-    c.omega0_rad_s = from_unit(kOmega, p.u[kOmega]);
-    c.predictor_order = p.order;
-    return c;
-}
 
-Point point_of(const DesignChoice &c) {
-    Point p;
-    for (size_t i = 0; i < 3; ++i) {
-        p.u[kAngle + i] = to_unit(kAngle + static_cast<int>(i), c.angle_gain_scale[i]);
-        p.u[kRate + i] = to_unit(kRate + static_cast<int>(i), c.rate_gain_scale[i]);
-        p.u[kObserver + i] = to_unit(kObserver + static_cast<int>(i), 1 - c.observer_eigenvalue[i]);
+    DesignChoice choice_at(const Point &p) const {
+        DesignChoice c;
+        for (size_t i = 0; i < 3; ++i) {
+            c.angle_gain_scale[i] = from_unit(kAngle + static_cast<int>(i), p.u[kAngle + i]);
+            c.rate_gain_scale[i] = from_unit(kRate + static_cast<int>(i), p.u[kRate + i]);
+            c.observer_eigenvalue[i] = 1 - from_unit(kObserver + static_cast<int>(i), p.u[kObserver + i]);
+        }
+        c.filter_pole = 1 - from_unit(kFilter, p.u[kFilter]);
+        c.omega0_rad_s = from_unit(kOmega, p.u[kOmega]);
+        c.predictor_order = p.order;
+        return c;
     }
-    p.u[kFilter] = to_unit(kFilter, 1 - c.filter_pole);
-    p.u[kOmega] = to_unit(kOmega, c.omega0_rad_s);
-    p.order = c.predictor_order;
-    return p;
-}
+
+    Point point_of(const DesignChoice &c) const {
+        Point p;
+        for (size_t i = 0; i < 3; ++i) {
+            p.u[kAngle + i] = to_unit(kAngle + static_cast<int>(i), c.angle_gain_scale[i]);
+            p.u[kRate + i] = to_unit(kRate + static_cast<int>(i), c.rate_gain_scale[i]);
+            p.u[kObserver + i] = to_unit(kObserver + static_cast<int>(i), 1 - c.observer_eigenvalue[i]);
+        }
+        p.u[kFilter] = to_unit(kFilter, 1 - c.filter_pole);
+        p.u[kOmega] = to_unit(kOmega, c.omega0_rad_s);
+        p.order = c.predictor_order;
+        return p;
+    }
+
+private:
+    const Box &box(int i) const {
+        if (i < kObserver) return gain_;
+        if (i < kFilter) return observer_;
+        return i == kFilter ? filter_ : omega_;
+    }
+    double from_unit(int i, double u) const { return std::exp(box(i).lo + u * (box(i).hi - box(i).lo)); }
+    double to_unit(int i, double value) const {
+        return std::clamp((std::log(value) - box(i).lo) / (box(i).hi - box(i).lo), 0.0, 1.0);
+    }
+
+    Box gain_{}, observer_{}, filter_{}, omega_{};
+};
 
 /// One stability check point: a plant with one property off nominal.
 using Check = OffNominal;
@@ -247,6 +259,7 @@ private:
 };
 
 struct CompassRun {
+    const Coordinates &coordinates;
     Evaluator &eval;
     const SearchSettings &settings;
     Progress &progress;
@@ -282,7 +295,7 @@ struct CompassRun {
             const bool incumbent_feasible = incumbent.meets_margins && incumbent.beats_comparison;
             parallel_for(static_cast<int>(polls.size()), settings.threads, [&](int i) {
                 Candidate &c = polled[static_cast<size_t>(i)];
-                c.choice = choice_at(polls[static_cast<size_t>(i)]);
+                c.choice = coordinates.choice_at(polls[static_cast<size_t>(i)]);
                 c.stage = "compass";
                 Design d;
                 if (eval.simulate(c, d) && (!incumbent_feasible || (c.beats_comparison && c.score < incumbent.score))) {
@@ -297,7 +310,7 @@ struct CompassRun {
             visited.insert(visited.end(), polled.begin(), polled.end());
             if (in_compass(best_poll, incumbent)) {
                 incumbent = best_poll;
-                at = point_of(incumbent.choice);
+                at = coordinates.point_of(incumbent.choice);
             } else {
                 step *= 0.5;
             }
@@ -327,7 +340,8 @@ std::vector<Point> latin_hypercube(int n, unsigned seed) {
 /// The built-in seed (the reference design's K, observer poles at 3 % of its own bandwidth,
 /// filter 0.98: a slow observer with a strong filter, stable for h-2 .. h+2), the settings'
 /// seeds, then the Latin hypercube.
-std::vector<Candidate> first_stage_designs(const Design &reference, const SearchSettings &settings) {
+std::vector<Candidate> first_stage_designs(const Coordinates &coordinates, const Design &reference,
+                                          const SearchSettings &settings) {
     std::vector<Candidate> designs;
     DesignChoice slow_observer;
     const MatUU LB = reference.L * reference.B;
@@ -343,7 +357,7 @@ std::vector<Candidate> first_stage_designs(const Design &reference, const Search
     }
     for (const Point &p : latin_hypercube(settings.latin_hypercube_samples, settings.seed)) {
         Candidate c;
-        c.choice = choice_at(p);
+        c.choice = coordinates.choice_at(p);
         c.stage = "lhs";
         designs.push_back(c);
     }
@@ -351,12 +365,13 @@ std::vector<Candidate> first_stage_designs(const Design &reference, const Search
 }
 
 /// The best first-stage designs, a start separation apart, that track well enough and were checked.
-std::vector<Point> compass_starts(const std::vector<Candidate> &ranked, const SearchSettings &settings) {
+std::vector<Point> compass_starts(const Coordinates &coordinates, const std::vector<Candidate> &ranked,
+                                  const SearchSettings &settings) {
     std::vector<Point> starts;
     for (const Candidate &c : ranked) {
         if (static_cast<int>(starts.size()) == std::max(1, settings.compass_starts)) break;
         if (!c.beats_comparison || !c.checked) break;
-        const Point p = point_of(c.choice);
+        const Point p = coordinates.point_of(c.choice);
         bool distinct = true;
         for (const Point &q : starts) {
             double d2 = 0;
@@ -365,7 +380,7 @@ std::vector<Point> compass_starts(const std::vector<Candidate> &ranked, const Se
         }
         if (distinct) starts.push_back(p);
     }
-    if (starts.empty()) starts.push_back(point_of(ranked.front().choice));
+    if (starts.empty()) starts.push_back(coordinates.point_of(ranked.front().choice));
     return starts;
 }
 
@@ -402,11 +417,12 @@ SearchResult robust_search(const Design &base, const Design &reference, const De
     Evaluator eval(base, result.reference_plain, result.comparison_plain, result.comparison_feedforward, family,
                    required, settings);
     Progress progress(settings, t0);
+    const Coordinates coordinates(required, base.sample_period_s);
     const double required_delay = std::min(-required.delay_lo, required.delay_hi);
 
     // Stage 1: seeds and a Latin hypercube, each with its delay margin; the full checks for
     // those that track well enough and hold the required delays.
-    std::vector<Candidate> stage1 = first_stage_designs(reference, settings);
+    std::vector<Candidate> stage1 = first_stage_designs(coordinates, reference, settings);
     progress.stage("seeds and Latin hypercube", static_cast<int>(stage1.size()));
     parallel_for(static_cast<int>(stage1.size()), settings.threads, [&](int i) {
         Candidate &c = stage1[static_cast<size_t>(i)];
@@ -432,15 +448,15 @@ SearchResult robust_search(const Design &base, const Design &reference, const De
     std::sort(ranked.begin(), ranked.end(), [&](const Candidate &a, const Candidate &b) {
         return better(a, b, kStartPenalty, kDiskMissWeight * eval.disk_shortfall(a), kDiskMissWeight * eval.disk_shortfall(b));
     });
-    const std::vector<Point> starts = compass_starts(ranked, settings);
+    const std::vector<Point> starts = compass_starts(coordinates, ranked, settings);
     Candidate best = ranked.front();
     const int budget = settings.compass_max_evaluations / static_cast<int>(starts.size());
     progress.stage("compass", budget * static_cast<int>(starts.size()));
-    CompassRun compass{eval, settings, progress, required_delay, result.visited};
+    CompassRun compass{coordinates, eval, settings, progress, required_delay, result.visited};
     for (const Point &start : starts) {
         Candidate incumbent;
         for (const Candidate &c : ranked)
-            if (point_of(c.choice).u == start.u && point_of(c.choice).order == start.order) {
+            if (coordinates.point_of(c.choice).u == start.u && coordinates.point_of(c.choice).order == start.order) {
                 incumbent = c;
                 break;
             }

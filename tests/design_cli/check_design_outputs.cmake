@@ -1,7 +1,8 @@
 # dpc_design DESIGN --header --study --report --plots, then: the four figures exist; the
 # report JSON has exactly the keys
 # margins.<mode>.{delay_samples, delay_fraction, plant_mass_kg, input_gain, spectral_radius}
-# and the flying qualities' {loop_at_a_time, disk_margin, sensitivity, uniform} (null for a
+# and the flying qualities' {loop_at_a_time, disk_margin, sensitivity, uniform,
+# disturbance_loop} (null for a
 # nominally unstable mode) and corners, nominal and the six of the requirements;
 # the header compiles as C99 (-pedantic -Werror) into a program linked with libdpc whose
 # dpc_init accepts it (for the paper design: dpc_config_paper's fields bit for bit); the
@@ -51,11 +52,11 @@ foreach(mode IN LISTS expected_modes)
   if(missing)
     message(FATAL_ERROR "report: no margins.${mode}")
   endif()
-  if(NOT n_keys EQUAL 10)
-    message(FATAL_ERROR "report: margins.${mode} has ${n_keys} keys, expected 10")
+  if(NOT n_keys EQUAL 11)
+    message(FATAL_ERROR "report: margins.${mode} has ${n_keys} keys, expected 11")
   endif()
   string(JSON stable GET "${report}" margins ${mode} corners nominal stable)
-  foreach(key loop_at_a_time disk_margin sensitivity uniform)
+  foreach(key loop_at_a_time disk_margin sensitivity uniform disturbance_loop)
     string(JSON type ERROR_VARIABLE missing TYPE "${report}" margins ${mode} ${key})
     if(missing OR (stable AND NOT type STREQUAL OBJECT) OR (NOT stable AND NOT type STREQUAL NULL))
       message(FATAL_ERROR "report: margins.${mode}.${key} is ${type}${missing}, nominal stable: ${stable}")

@@ -10,6 +10,7 @@
 #include "qualities_report.hpp"
 #include "report.hpp"
 #include "simulation.hpp"
+#include "tracking.hpp"
 
 namespace dpc::design {
 
@@ -105,6 +106,24 @@ nlohmann::ordered_json interval_json(const StableRange &r) {
     return nlohmann::ordered_json::array({r.lo, r.hi});
 }
 
+std::string axes_text(const Tracking &t) {
+    return t.diverged ? "diverged" : fixed(4, t.rms_deg[0]) + " / " + fixed(4, t.rms_deg[1]) + " / " + fixed(4, t.rms_deg[2]);
+}
+
+/// The paper scenario's error by superposition, and what feedforward does to each part.
+std::string split_text(const TrackingSplit &t) {
+    std::string s = "Tracking of the paper scenario split by superposition (double, last 60 % RMS phi / theta / psi "
+                    "[deg]; e = e_ref + e_dist, rms^2 = rms_ref^2 + rms_dist^2 + 2 c rms_ref rms_dist):\n";
+    s += "  reference alone          " + axes_text(t.reference_alone) + "   with feedforward " +
+         axes_text(t.reference_alone_feedforward) + "\n";
+    s += "  disturbance alone        " + axes_text(t.disturbance_alone) + "   (feedforward acts on the reference only)\n";
+    s += "  both                     " + axes_text(t.both) + "   with feedforward " + axes_text(t.both_feedforward) + "\n";
+    s += "  correlation c            " + fixed(3, t.correlation[0]) + " / " + fixed(3, t.correlation[1]) + " / " +
+         fixed(3, t.correlation[2]) + "   with feedforward " + fixed(3, t.correlation_feedforward[0]) + " / " +
+         fixed(3, t.correlation_feedforward[1]) + " / " + fixed(3, t.correlation_feedforward[2]) + "\n";
+    return s;
+}
+
 }  // namespace
 
 StudyTracking study_tracking(const DesignFile &f) {
@@ -142,6 +161,7 @@ std::string text_report(const DesignFile &f, const BuiltDesign &b, const Margins
          ", float, last 60 % RMS) phi / theta / psi [deg]: " + fixed(4, tracking.rms_deg[0]) + " / " +
          fixed(4, tracking.rms_deg[1]) + " / " + fixed(4, tracking.rms_deg[2]) +
          (tracking.diverged ? " (diverged)" : "") + "\n";
+    s += split_text(paper_scenario_split(d));
     return s;
 }
 

@@ -36,19 +36,20 @@ enum Exit {
 
 const char *const kUsageText =
     "usage: dpc_design DESIGN.json [--header FILE.h] [--study FILE.json] [--report FILE.json] [--plots DIR]\n"
-    "                  [--robust]\n"
+    "                  [--robust [--visited FILE.csv]]\n"
     "  Makes the controller of a design file (a study file with a \"design\" section), prints its gains,\n"
     "  poles, exact margins and flying qualities (margins at the plant input, damping, step responses)\n"
     "  in every mode and tracking; --header writes a C99 header with a static const dpc_config_t,\n"
     "  --study a study file for dpc_sim --config, --report the margins as JSON, --plots the figures of\n"
     "  the design's mode (Bode, Nyquist, sigma, step responses) into DIR; --robust first searches the\n"
-    "  design choices for the best tracking within design.required_margins.\n"
+    "  design choices for the best tracking within design.required_margins (--visited: every design it\n"
+    "  visited, as CSV).\n"
     "  Exit status: 0 done; 2 command line; 3 design file unreadable or wrong (the message names the\n"
     "  key); 4 design cannot be made or is rejected by dpc_init; 5 output not writable; 6 --robust\n"
     "  found no design meeting the required margins.\n";
 
 struct Options {
-    std::string design, header, study, report, plots;
+    std::string design, header, study, report, plots, visited;
     bool robust = false;
     bool help = false;
 };
@@ -60,9 +61,13 @@ std::string parse(const std::vector<std::string> &args, Options &o) {
             o.help = true;
         } else if (a == "--robust") {
             o.robust = true;
-        } else if (a == "--header" || a == "--study" || a == "--report" || a == "--plots") {
+        } else if (a == "--header" || a == "--study" || a == "--report" || a == "--plots" || a == "--visited") {
             if (i + 1 >= args.size()) return a + (a == "--plots" ? ": expected a folder after it" : ": expected a file name after it");
-            std::string &target = a == "--header" ? o.header : a == "--study" ? o.study : a == "--report" ? o.report : o.plots;
+            std::string &target = a == "--header"   ? o.header
+                                  : a == "--study"  ? o.study
+                                  : a == "--report" ? o.report
+                                  : a == "--plots"  ? o.plots
+                                                    : o.visited;
             if (!target.empty()) return a + ": given twice";
             target = args[++i];
         } else if (!a.empty() && a[0] == '-') {
@@ -73,6 +78,7 @@ std::string parse(const std::vector<std::string> &args, Options &o) {
         }
     }
     if (o.design.empty() && !o.help) return "expected a design file (dpc_design --help)";
+    if (!o.visited.empty() && !o.robust) return "--visited: only with --robust (it writes the search's designs)";
     return "";
 }
 
@@ -93,7 +99,7 @@ std::string tracking_text(const char *name, const Tracking &plain, const Trackin
 
 /// Runs the search from the built design and writes its best choice into the study.
 /// "" when a design meeting every requirement was found.
-std::string robust_design(DesignFile &f, const BuiltDesign &built, std::string &summary) {
+std::string robust_design(DesignFile &f, const BuiltDesign &built, std::string &summary, std::string &visited) {
     Design base = built.design;
     base.mode = Mode::Proposed;
     Design comparison = base;
@@ -102,6 +108,7 @@ std::string robust_design(DesignFile &f, const BuiltDesign &built, std::string &
     SearchSettings settings = f.search;
     settings.on_progress = [](const SearchProgress &p) { std::fprintf(stderr, "%s\n", progress_line(p).c_str()); };
     const SearchResult r = robust_search(base, base, comparison, family, f.required, settings);
+    visited = visited_csv(r);
     const Requirements &q = f.required;
     char damping[64] = "", disk[64] = "";
     if (q.slowest_spectral_radius < 1) std::snprintf(damping, sizeof damping, ", slowest rho <= %g", q.slowest_spectral_radius);
@@ -151,9 +158,13 @@ int run(const Options &o) {
         return kBadDesign;
     }
     if (o.robust) {
-        std::string summary;
-        error = robust_design(f, built, summary);
+        std::string summary, visited;
+        error = robust_design(f, built, summary, visited);
         std::fputs(summary.c_str(), stdout);
+        if (!o.visited.empty() && !write_file(o.visited, visited)) {
+            std::fprintf(stderr, "%s: cannot write the file\n", o.visited.c_str());
+            return kCannotWrite;
+        }
         if (!error.empty()) {
             std::fprintf(stderr, "%s\n", error.c_str());
             return kNoRobustDesign;

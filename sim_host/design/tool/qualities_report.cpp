@@ -76,7 +76,17 @@ std::string margins_text(const InputMargins &m) {
                   format(3, m.uniform.gain.down).c_str(), format(3, m.uniform.gain.up).c_str(),
                   format(3, m.uniform.delay_less_samples).c_str(),
                   format(3, m.uniform.delay_more_samples).c_str());
-    return s + line;
+    s += line;
+    if (std::isnan(m.disturbance_loop[0].frequency_rad_s) && std::isnan(m.disturbance_loop[1].frequency_rad_s) &&
+        std::isnan(m.disturbance_loop[2].frequency_rad_s))
+        return s;
+    s += "    disturbance-observer loop Q at -180 deg, which alone would lose stability at the factor 1 + 1/|Q|:\n     ";
+    for (int i = 0; i < 3; ++i) {
+        const DisturbanceLoopBound &b = m.disturbance_loop[static_cast<size_t>(i)];
+        s += std::string(" ") + kAxes[i] + " |Q| " + format(3, b.magnitude) + " at " + format(2, b.frequency_rad_s) +
+             " rad/s (factor " + format(3, b.gain_bound) + ")" + (i < 2 ? "," : "\n");
+    }
+    return s;
 }
 
 json channel_json(const LoopAtATime &c) {
@@ -192,8 +202,16 @@ json qualities_json(const FlyingQualities &q) {
         j["uniform"] = {{"input_gain", pair(m.uniform.gain.down, m.uniform.gain.up)},
                         {"input_gain_rad_s", pair(m.uniform.gain.down_rad_s, m.uniform.gain.up_rad_s)},
                         {"delay_samples", pair(-m.uniform.delay_less_samples, m.uniform.delay_more_samples)}};
+        json loop = json::object();
+        for (int i = 0; i < 3; ++i) {
+            const DisturbanceLoopBound &b = m.disturbance_loop[static_cast<size_t>(i)];
+            loop[kAxes[i]] = {{"crossing_rad_s", number(b.frequency_rad_s)},
+                              {"magnitude", number(b.magnitude)},
+                              {"gain_bound", number(b.gain_bound)}};
+        }
+        j["disturbance_loop"] = loop;
     } else {
-        for (const char *key : {"loop_at_a_time", "disk_margin", "sensitivity", "uniform"}) j[key] = nullptr;
+        for (const char *key : {"loop_at_a_time", "disk_margin", "sensitivity", "uniform", "disturbance_loop"}) j[key] = nullptr;
     }
     json corners = json::object();
     for (const CornerQualities &c : q.corners) corners[c.corner] = corner_json(c);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <string>
 
+#include "closed_loop.hpp"
 #include "robust_search.hpp"
 #include "support/paper_fixture.hpp"
 
@@ -60,4 +61,51 @@ TEST_CASE("a search on a tiny budget records every design it visits") {
     const std::string csv = dd::visited_csv(r);
     CHECK(csv.rfind("stage,angle_gain_roll,", 0) == 0);
     CHECK(std::count(csv.begin(), csv.end(), '\n') == 5);
+}
+
+TEST_CASE("the search's damping and disk-margin requirements: every design it calls feasible meets them") {
+    const ParamsD paper = paper_params();
+    ParamsD corrected = paper;
+    corrected.mode = Mode::Corrected;
+    dd::Requirements required;
+    required.gain_hi = 1.5;
+    required.slowest_spectral_radius = 0.998;
+    required.disk_margin = 0.3;
+    dd::SearchSettings s;
+    s.latin_hypercube_samples = 8;
+    s.compass_max_evaluations = 24;
+    dd::DesignChoice robust;  // robust.json's choice: feasible here, so the compass has a start
+    robust.scale_rows({{1.0264, 1.1313, 3.4581}});
+    robust.observer_eigenvalue = {{0.98015, 0.99674, 0.98224}};
+    robust.omega0_rad_s = 0.3296;
+    robust.predictor_order = 0;
+    robust.filter_pole = 0.99062;
+    s.seeds = {robust};
+    int progress_calls = 0;
+    s.on_progress = [&](const dd::SearchProgress &p) {
+        ++progress_calls;
+        CHECK(p.visited <= p.planned);
+        CHECK(std::string(p.stage).size() > 0);
+    };
+    const dd::SearchResult r = dd::robust_search(paper, paper, corrected, dd::PlantFamily{}, required, s);
+    CHECK(progress_calls > 0);
+    CHECK(r.disk_margins > 0);
+    int feasible = 0;
+    for (const dd::Candidate &c : r.visited) {
+        if (!c.meets_margins) continue;
+        ++feasible;
+        CAPTURE(c.stage);
+        CHECK(c.worst_rho <= 0.998);
+        CHECK(c.disk_margin >= 0.3);
+        // Independently: the nominal loop's poles and the disk margin of the design itself.
+        ParamsD d;
+        REQUIRE(dd::design_from_choice(paper, c.choice, d) == "");
+        CHECK(dd::closed_loop_spectral_radius(d, dd::nominal_plant(d)) <= 0.998);
+        CHECK(dd::closed_loop_spectral_radius(d, dd::plant_with_gain(d, 1.5)) <= 0.998);
+    }
+    CHECK(feasible > 0);
+    // A design failing only the damping requirement is named by its check.
+    bool named = false;
+    for (const dd::Candidate &c : r.visited) named = named || (c.checked && !c.failed_check.empty());
+    CHECK(named);
 }

@@ -290,7 +290,8 @@ struct CompassRun {
         double step = settings.compass_initial_step;
         int evaluations = 0;
         while (step >= settings.compass_min_step && evaluations < budget) {
-            const std::vector<Point> polls = polls_around(at, step);
+            std::vector<Point> polls = polls_around(at, step);
+            if (static_cast<int>(polls.size()) > budget - evaluations) polls.resize(static_cast<size_t>(budget - evaluations));
             std::vector<Candidate> polled(polls.size());
             const bool incumbent_feasible = incumbent.meets_margins && incumbent.beats_comparison;
             parallel_for(static_cast<int>(polls.size()), settings.threads, [&](int i) {

@@ -1,19 +1,24 @@
 #!/usr/bin/env python3
 """The Pareto front of the robust design: best tracking against the required input gain.
 
-    pareto_front.py BUILD_DIR OUT_DIR [--quick] [--rungs 1.3,1.5,...] [--jobs N]
+    pareto_front.py BUILD_DIR OUT_DIR [--quick] [--rungs 2.5,2.2,...]
 
-For each upper input-gain requirement g (the rungs, default 1.3 1.5 1.7 1.9 2.0 2.2 2.5),
-writes OUT_DIR/g<g>/design.json (sim_host/design/designs/paper.json with
+For each upper input-gain requirement g (the rungs, default 2.5 2.2 2.0 1.9 1.7 1.5 1.3),
+writes OUT_DIR/<series>/g<g>/design.json (sim_host/design/designs/paper.json with
 design.required_margins: delay h-2 .. h+2 fractional included, mass 8 .. 15 kg, input gain
 0.5 .. g, slowest spectral radius 0.998 at every check point) and runs
 
-    dpc_design OUT_DIR/g<g>/design.json --robust --visited visited.csv --study study.json
+    dpc_design OUT_DIR/<series>/g<g>/design.json --robust --visited visited.csv --study study.json
 
-then draws OUT_DIR/front.png (the best worst-axis tracking of the paper scenario relative to
-the paper design, against g) and writes OUT_DIR/front.csv. A rung without a feasible design
-is drawn as such. --quick runs a small search (for CI: the pipeline, not the front).
-Progress (rung, elapsed) goes to stderr.
+for two series: `plain` (the requirements above) and `ff_not_worse` (also: with
+feedforward no axis tracks worse than without, which rules out designs whose reference and
+disturbance errors cancel in the paper scenario, where the pitch reference and the
+disturbance share one frequency). The rungs run from the strictest down, each seeded with
+the best designs of the stricter ones (feasible for it too), so that a front cannot rise as
+the requirement loosens. Then draws OUT_DIR/front.png (the best worst-axis tracking of the
+paper scenario relative to the paper design, against g) and writes OUT_DIR/front.csv. A rung
+without a feasible design is drawn as such. --quick runs a small search (the pipeline, not
+the front). Progress (series, rung, elapsed) goes to stderr.
 """
 import argparse
 import csv
@@ -33,15 +38,21 @@ PAPER = os.path.join(HERE, "designs", "paper.json")
 DAMPING = 0.998
 
 
-def design_file(g, quick):
+SERIES = {"plain": {}, "ff_not_worse": {"feedforward_not_worse": True}}
+LABELS = {"plain": "paper scenario, no feedforward", "ff_not_worse": "and feedforward not worse"}
+AXES = ["roll", "pitch", "yaw"]
+
+
+def design_file(g, extra, seeds, quick):
     with open(PAPER) as f:
         d = json.load(f)
     d["description"] = f"Pareto front rung: input gain 0.5 .. {g}, damping {DAMPING} at every check point."
     d["design"]["required_margins"] = {
         "delay_samples": [-2, 2], "plant_mass_kg": [8, 15], "input_gain": [0.5, g],
-        "slowest_spectral_radius": DAMPING}
+        "slowest_spectral_radius": DAMPING, **extra}
     d["design"]["search"] = ({"latin_hypercube_samples": 12, "compass_max_evaluations": 20, "seed": 1} if quick else
                              {"latin_hypercube_samples": 300, "compass_max_evaluations": 600, "seed": 1})
+    d["design"]["search"]["seeds"] = seeds
     return d
 
 
@@ -51,12 +62,21 @@ def best_feasible(visited_csv):
     return min(rows, key=lambda r: float(r["score"])) if rows else None
 
 
-def run_rung(exe, out, g, quick):
+def choice_of(row):
+    """A visited design's choice, as the design file's search.seeds take it."""
+    return {"angle_gain_scale": [float(row[f"angle_gain_{a}"]) for a in AXES],
+            "rate_gain_scale": [float(row[f"rate_gain_{a}"]) for a in AXES],
+            "observer_eigenvalues": [float(row[f"mu_{a}"]) for a in AXES],
+            "omega0_rad_s": float(row["omega0_rad_s"]), "predictor_order": int(row["order"]),
+            "filter_pole": float(row["filter_pole"])}
+
+
+def run_rung(exe, out, g, extra, seeds, quick):
     folder = os.path.join(out, f"g{g:g}")
     os.makedirs(folder, exist_ok=True)
     path = os.path.join(folder, "design.json")
     with open(path, "w") as f:
-        json.dump(design_file(g, quick), f, indent=1)
+        json.dump(design_file(g, extra, seeds, quick), f, indent=1)
     with open(os.path.join(folder, "dpc_design.txt"), "w") as log:
         rc = subprocess.run([exe, path, "--robust", "--visited", os.path.join(folder, "visited.csv"), "--study",
                              os.path.join(folder, "study.json")], stdout=log, stderr=subprocess.DEVNULL).returncode
@@ -70,42 +90,48 @@ def main():
     parser.add_argument("build")
     parser.add_argument("out")
     parser.add_argument("--quick", action="store_true")
-    parser.add_argument("--rungs", default="1.3,1.5,1.7,1.9,2.0,2.2,2.5")
+    parser.add_argument("--rungs", default="2.5,2.2,2.0,1.9,1.7,1.5,1.3")
     args = parser.parse_args()
     exe = os.path.join(args.build, "sim_host", "design", "dpc_design")
-    rungs = [float(g) for g in args.rungs.split(",")]
+    rungs = sorted((float(g) for g in args.rungs.split(",")), reverse=True)
     os.makedirs(args.out, exist_ok=True)
     start = time.time()
-    results = []
-    for i, g in enumerate(rungs):
-        best = run_rung(exe, args.out, g, args.quick)
-        results.append((g, best))
-        print(f"pareto front: rung {i + 1}/{len(rungs)} (input gain up to {g:g}): "
-              + (f"best {float(best['score']):.3f}x the paper design" if best else "no feasible design")
-              + f", {time.time() - start:.0f} s", file=sys.stderr)
+    results = {}
+    for name, extra in SERIES.items():
+        results[name], seeds = [], []
+        for i, g in enumerate(rungs):
+            best = run_rung(exe, os.path.join(args.out, name), g, extra, seeds, args.quick)
+            results[name].append((g, best))
+            if best:
+                seeds.append(choice_of(best))
+            print(f"pareto front: {name} rung {i + 1}/{len(rungs)} (input gain up to {g:g}): "
+                  + (f"best {float(best['score']):.3f}x the paper design" if best else "no feasible design")
+                  + f", {time.time() - start:.0f} s", file=sys.stderr)
     with open(os.path.join(args.out, "front.csv"), "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["input_gain_hi", "feasible", "score", "rms_phi_deg", "rms_theta_deg", "rms_psi_deg",
+        w.writerow(["series", "input_gain_hi", "feasible", "score", "rms_phi_deg", "rms_theta_deg", "rms_psi_deg",
                     "ff_rms_phi_deg", "ff_rms_theta_deg", "ff_rms_psi_deg"])
-        for g, b in results:
-            w.writerow([g, int(b is not None)] + ([b["score"], b["rms_phi_deg"], b["rms_theta_deg"], b["rms_psi_deg"],
-                                                    b["ff_rms_phi_deg"], b["ff_rms_theta_deg"], b["ff_rms_psi_deg"]]
-                                                   if b else [""] * 7))
+        for name, rows in results.items():
+            for g, b in sorted(rows):
+                w.writerow([name, g, int(b is not None)]
+                           + ([b["score"], b["rms_phi_deg"], b["rms_theta_deg"], b["rms_psi_deg"], b["ff_rms_phi_deg"],
+                               b["ff_rms_theta_deg"], b["ff_rms_psi_deg"]] if b else [""] * 7))
     draw(results, os.path.join(args.out, "front.png"), args.quick)
 
 
 def draw(results, path, quick):
-    fig, ax = plt.subplots(figsize=(8, 5))
-    found = [(g, float(b["score"])) for g, b in results if b]
-    missing = [g for g, b in results if not b]
-    if found:
-        ax.plot([g for g, _ in found], [s for _, s in found], "o-", label="best design found")
-        for g, s in found:
-            ax.annotate(f"{s:.2f}x", (g, s), textcoords="offset points", xytext=(0, 7), ha="center", fontsize=8)
-    for g in missing:
-        ax.axvline(g, color="r", ls=":", lw=1)
-        ax.annotate("none found", (g, 0.98), xycoords=("data", "axes fraction"), rotation=90, va="top", ha="right",
-                    color="r", fontsize=8)
+    fig, ax = plt.subplots(figsize=(8.5, 5.2))
+    for k, (name, rows) in enumerate(results.items()):
+        found = sorted((g, float(b["score"])) for g, b in rows if b)
+        if found:
+            ax.plot([g for g, _ in found], [s for _, s in found], "o-", color=f"C{k}", label=LABELS[name])
+            for g, s in found:
+                ax.annotate(f"{s:.2f}x", (g, s), textcoords="offset points", xytext=(0, 7 if k == 0 else -13),
+                            ha="center", fontsize=8, color=f"C{k}")
+        for g in (g for g, b in rows if not b):
+            ax.axvline(g, color=f"C{k}", ls=":", lw=1)
+            ax.annotate(f"none found ({name})", (g, 0.98), xycoords=("data", "axes fraction"), rotation=90, va="top",
+                        ha="right", color=f"C{k}", fontsize=7)
     ax.axhline(1, color="0.5", lw=0.8)
     ax.axhline(1.5, color="g", lw=0.8, ls="--", label="target: 1.5x")
     ax.axvline(1.148, color="k", lw=0.8, ls="--", label="paper design's own edge (1.148)")

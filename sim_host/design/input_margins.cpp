@@ -255,7 +255,7 @@ LoopAtATime channel_margins(const GridResponse &grid, const Evaluator &at, int c
 
 LocusPoints eigenvalues(const Mat3c &L) { return Eigen::ComplexEigenSolver<Mat3c>(L, false).eigenvalues(); }
 
-UniformMargins uniform_margins(const GridResponse &grid, const Evaluator &at, double T) {
+UniformMargins uniform_margins(const GridResponse &grid, const Evaluator &at, double T, int delay_steps) {
     UniformMargins m;
     // Eigenvalues on the negative real axis: critical factors on all three channels.
     for_each_crossing(grid, eigenvalues, at, kRealAxis, [&](double w, Complex lambda) {
@@ -269,6 +269,8 @@ UniformMargins uniform_margins(const GridResponse &grid, const Evaluator &at, do
         m.delay_more_samples = std::min(m.delay_more_samples, lag_to_minus_one(phase) / (w * T));
         m.delay_less_samples = std::min(m.delay_less_samples, lag_to_minus_one(-phase) / (w * T));
     });
+    // A lead beyond the plant's own delay is no delay a plant can have: the whole delay removed.
+    m.delay_less_samples = std::min(m.delay_less_samples, static_cast<double>(delay_steps));
     return m;
 }
 
@@ -375,7 +377,7 @@ InputMargins input_margins(const InputLoopResponse &response, const GridResponse
     InputMargins m;
     const Evaluator at(response, m.evaluations);
     for (int i = 0; i < 3; ++i) m.channels[static_cast<size_t>(i)] = channel_margins(grid, at, i);
-    m.uniform = uniform_margins(grid, at, response.sample_period_s());
+    m.uniform = uniform_margins(grid, at, response.sample_period_s(), response.delay_steps());
     m.disturbance_loop = disturbance_loop_bounds(response, grid);
     m.sensitivity = peak_of(grid, at, [](const Mat3c &L) { return sigma_max(input_sensitivity(L)); });
     m.complementary_sensitivity = peak_of(

@@ -77,7 +77,7 @@ struct Peak {
 /// One factor or added delay on all three channels at once.
 struct UniformMargins {
     GainMargins gain;
-    double delay_less_samples = std::numeric_limits<double>::infinity();  ///< [samples] delay removed
+    double delay_less_samples = std::numeric_limits<double>::infinity();  ///< [samples] delay removed, at most h
     double delay_more_samples = std::numeric_limits<double>::infinity();  ///< [samples] delay added
 };
 

@@ -22,7 +22,7 @@ namespace {
 
 /// The continuous coordinates, each mapped from [0, 1] onto a log range.
 constexpr int kContinuous = 11;  // 3 angle and 3 rate gain factors, 3 observer eigenvalues, filter, omega0
-constexpr int kMaxSearchOrder = 2;
+constexpr int kMaxSearchOrder = 4;  // the default libdpc build's DPC_MAX_ORDER: every design found fits it
 constexpr int kAngle = 0, kRate = 3, kObserver = 6, kFilter = 9, kOmega = 10;  // first coordinate of each
 
 struct Box {

@@ -11,7 +11,9 @@ and writes OUT/side_by_side.md: one table, a column per design, every figure rea
 those outputs (the proposed mode, the mode every shipped design flies), and
 OUT/observer_loop.md: per design, the upper gain edge of proposed mode and of corrected mode
 with the same gains, and the disturbance observer's loop Q at -180 deg per axis with its
-bound 1 + 1/|Q|. Progress on stderr.
+bound 1 + 1/|Q|, and OUT/<name>/tracking_split.md: the paper scenario's error split by
+superposition (reference alone, disturbance alone, their correlation, with and without
+feedforward). Progress on stderr.
 """
 import argparse
 import json
@@ -130,6 +132,19 @@ def rows_of(r):
     ]
 
 
+def split_table(m):
+    t = m["tracking_split"]
+    rows = [("reference alone", t["reference_alone"], 4), ("reference alone, with feedforward",
+                                                            t["reference_alone_feedforward"], 4),
+            ("disturbance alone", t["disturbance_alone"], 4), ("both", t["both"], 4),
+            ("both, with feedforward", t["both_feedforward"], 4), ("correlation of e_ref and e_dist",
+                                                                    t["correlation"], 3)]
+    lines = ["| last-60 % RMS [deg] | roll | pitch | yaw |", "|---|---:|---:|---:|"]
+    for label, v, d in rows:
+        lines.append(f"| {label} | " + (" | ".join(f"{x:.{d}f}" for x in v) if v else "diverged | | ") + " |")
+    return "\n".join(lines) + "\n"
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("build")
@@ -143,6 +158,9 @@ def main():
     for i, name in enumerate(names):
         results[name] = analyse(args.build, name, args.out, args.runs)
         print(f"designs side by side: {i + 1}/{len(names)} {name}, {time.time() - start:.0f} s", file=sys.stderr)
+    for name, r in results.items():
+        with open(os.path.join(args.out, name, "tracking_split.md"), "w") as f:
+            f.write(split_table(r["margins"]))
     table = {name: rows_of(r) for name, r in results.items()}
     lines = ["| | " + " | ".join(f"{n} (`{n}.json`)" for n in names) + " |",
              "|---|" + "---|" * len(names)]

@@ -25,6 +25,7 @@ FlyingQualities flying_qualities(const Design &design, const PlantFamily &family
     f.mode = design.mode;
     for (const Corner &c : required_corners(required)) f.corners.push_back(corner_qualities(design, family, c));
     f.nominal_stable = f.corners.front().stable;
+    f.tracking = paper_scenario_split(design);
     if (!f.nominal_stable) return f;
     InputLoopResponse response;
     if (!response.build(design, nominal_plant(design)).empty()) return f;

@@ -1,7 +1,8 @@
 // What a flight-control engineer reads off a design, per controller mode: the margins at
 // the plant input (input_margins.hpp) at nominal, and at nominal and at every corner of the
 // requirements (requirements.hpp) the damping of the closed loop (damping.hpp) and the
-// step responses of the three axes (step_response.hpp).
+// step responses of the three axes (step_response.hpp); and the paper scenario's tracking
+// split by superposition (tracking.hpp).
 #pragma once
 
 #include <string>
@@ -11,6 +12,7 @@
 #include "input_margins.hpp"
 #include "requirements.hpp"
 #include "step_response.hpp"
+#include "tracking.hpp"
 
 namespace dpc::design {
 
@@ -27,6 +29,7 @@ struct FlyingQualities {
     InputMargins margins;
     GridResponse response;  ///< L on the grid, for the figures
     std::vector<CornerQualities> corners;  ///< nominal first (required_corners)
+    TrackingSplit tracking;                ///< the paper scenario, by superposition
 };
 
 /// One mode (design.mode).

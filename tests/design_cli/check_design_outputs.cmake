@@ -3,7 +3,8 @@
 # margins.<mode>.{delay_samples, delay_fraction, plant_mass_kg, input_gain, spectral_radius}
 # and the flying qualities' {loop_at_a_time, disk_margin, sensitivity, uniform,
 # disturbance_loop} (null for a
-# nominally unstable mode) and corners, nominal and the six of the requirements;
+# nominally unstable mode), corners (nominal and the six of the requirements) and the
+# tracking split;
 # the header compiles as C99 (-pedantic -Werror) into a program linked with libdpc whose
 # dpc_init accepts it (for the paper design: dpc_config_paper's fields bit for bit); the
 # study file runs in dpc_sim --config.
@@ -52,8 +53,12 @@ foreach(mode IN LISTS expected_modes)
   if(missing)
     message(FATAL_ERROR "report: no margins.${mode}")
   endif()
-  if(NOT n_keys EQUAL 11)
-    message(FATAL_ERROR "report: margins.${mode} has ${n_keys} keys, expected 11")
+  if(NOT n_keys EQUAL 12)
+    message(FATAL_ERROR "report: margins.${mode} has ${n_keys} keys, expected 12")
+  endif()
+  string(JSON n_split LENGTH "${report}" margins ${mode} tracking_split)
+  if(NOT n_split EQUAL 7)
+    message(FATAL_ERROR "report: margins.${mode}.tracking_split has ${n_split} keys, expected 7")
   endif()
   string(JSON stable GET "${report}" margins ${mode} corners nominal stable)
   foreach(key loop_at_a_time disk_margin sensitivity uniform disturbance_loop)

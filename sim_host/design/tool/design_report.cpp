@@ -161,7 +161,7 @@ std::string text_report(const DesignFile &f, const BuiltDesign &b, const Margins
          ", float, last 60 % RMS) phi / theta / psi [deg]: " + fixed(4, tracking.rms_deg[0]) + " / " +
          fixed(4, tracking.rms_deg[1]) + " / " + fixed(4, tracking.rms_deg[2]) +
          (tracking.diverged ? " (diverged)" : "") + "\n";
-    s += split_text(paper_scenario_split(d));
+    s += split_text(qualities[static_cast<size_t>(d.mode)].tracking);
     return s;
 }
 

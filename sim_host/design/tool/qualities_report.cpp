@@ -122,6 +122,21 @@ json corner_json(const CornerQualities &c) {
             {"steps", steps}};
 }
 
+json rms_json(const Tracking &t) {
+    return t.diverged ? json(nullptr) : json::array({t.rms_deg[0], t.rms_deg[1], t.rms_deg[2]});
+}
+
+json split_json(const TrackingSplit &s) {
+    return {{"reference_alone", rms_json(s.reference_alone)},
+            {"reference_alone_feedforward", rms_json(s.reference_alone_feedforward)},
+            {"disturbance_alone", rms_json(s.disturbance_alone)},
+            {"both", rms_json(s.both)},
+            {"both_feedforward", rms_json(s.both_feedforward)},
+            {"correlation", json::array({s.correlation[0], s.correlation[1], s.correlation[2]})},
+            {"correlation_feedforward",
+             json::array({s.correlation_feedforward[0], s.correlation_feedforward[1], s.correlation_feedforward[2]})}};
+}
+
 bool write(const std::string &path, const std::string &text) {
     std::ofstream out(path, std::ios::binary);
     out << text;
@@ -216,6 +231,7 @@ json qualities_json(const FlyingQualities &q) {
     json corners = json::object();
     for (const CornerQualities &c : q.corners) corners[c.corner] = corner_json(c);
     j["corners"] = corners;
+    j["tracking_split"] = split_json(q.tracking);
     return j;
 }
 

@@ -13,6 +13,9 @@
 //   corners.<corner>: stable, spectral_radius, time_constant_s, least_damping_ratio,
 //     least_damped_rad_s, steps.{roll, pitch, yaw}.{rise_time_s, overshoot_pct,
 //     settling_time_s, coupling_deg} (steps null where the corner is unstable)
+//   tracking_split: the paper scenario's last-60 % RMS [deg] per axis by superposition,
+//     reference_alone, reference_alone_feedforward, disturbance_alone, both,
+//     both_feedforward (null if diverged), correlation, correlation_feedforward
 #pragma once
 
 #include <string>

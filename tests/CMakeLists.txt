@@ -78,6 +78,7 @@ add_executable(dpc_design_tests
   test_design_margins.cpp
   test_design_search.cpp
   test_design_robust.cpp
+  test_design_recommended.cpp
   test_design_file.cpp)
 target_include_directories(dpc_design_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(dpc_design_tests PRIVATE DPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

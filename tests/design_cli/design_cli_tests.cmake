@@ -20,6 +20,8 @@ dpc_design_outputs_test(paper ${DPC_DESIGNS}/paper.json ON)
 dpc_design_outputs_test(lqr ${DPC_DESIGNS}/lqr.json OFF)
 # The shipped robust design meets the issue's targets by the report's exact margins.
 dpc_design_outputs_test(robust ${DPC_DESIGNS}/robust.json OFF REQUIRED "-2|2|8|15|0.5|2")
+# So does the recommended design, by its own requirements.
+dpc_design_outputs_test(recommended ${DPC_DESIGNS}/recommended.json OFF REQUIRED "-2|2|8|15|0.5|1.7")
 # --robust end to end, on a small search whose requirement the search's seed design meets.
 dpc_design_outputs_test(robust_search_quick ${CMAKE_CURRENT_LIST_DIR}/robust_quick.json OFF EXTRA_ARGS "--robust"
                         REQUIRED "-2|2|8|15|0.5|1.5")

@@ -5,6 +5,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <string>
@@ -102,6 +103,29 @@ TEST_CASE("lqr.json: K is the DARE's stabilizing solution, confirmed by Newton's
         for (int j = 0; j < 3; ++j) CHECK(std::fabs(err(i, j) - (i == j ? f.observer_eigenvalues(i) : 0)) <= 1e-12);
 }
 
+TEST_CASE("a design file's requirements and search seeds are read as given") {
+    const std::string path = std::string(DPC_BINARY_DIR) + "/requirements_and_seeds.json";
+    std::ofstream(path) << R"({"design": {"required_margins": {"input_gain": [0.5, 1.7], "slowest_spectral_radius": 0.998,
+        "disk_margin": 0.5, "feedforward_not_worse": true, "no_cancellation": true},
+        "search": {"seeds": [{"angle_gain_scale": [1, 2, 3], "rate_gain_scale": [4, 5, 6],
+        "observer_eigenvalues": [0.9, 0.95, 0.99], "omega0_rad_s": 0.3, "predictor_order": 1, "filter_pole": 0.9}]}}})";
+    dd::DesignFile f;
+    REQUIRE(dd::read_design_file(path, f) == "");
+    CHECK(f.required.gain_hi == 1.7);
+    CHECK(f.required.slowest_spectral_radius == 0.998);
+    CHECK(f.required.disk_margin == 0.5);
+    CHECK(f.required.feedforward_not_worse);
+    CHECK(f.required.no_cancellation);
+    REQUIRE(f.search.seeds.size() == 1);
+    const dd::DesignChoice &c = f.search.seeds[0];
+    CHECK(c.angle_gain_scale == std::array<double, 3>{{1, 2, 3}});
+    CHECK(c.rate_gain_scale == std::array<double, 3>{{4, 5, 6}});
+    CHECK(c.observer_eigenvalue == std::array<double, 3>{{0.9, 0.95, 0.99}});
+    CHECK(c.omega0_rad_s == 0.3);
+    CHECK(c.predictor_order == 1);
+    CHECK(c.filter_pole == 0.9);
+}
+
 TEST_CASE("design-file mistakes are refused with a message naming the file and the key") {
     struct Case {
         const char *name, *text, *expected;
@@ -128,6 +152,20 @@ TEST_CASE("design-file mistakes are refused with a message naming the file and t
          "design.required_margins.plant_mass_kg: expected lo <= hi"},
         {"unstable_k.json", R"({"controller": {"K": [[0,0,0,0,0,0],[0,0,0,0,0,0],[0,0,0,0,0,0]]}, "design": {}})",
          "controller.K: dpc_init rejects the configuration"},
+        {"damping_above_one.json", R"({"design": {"required_margins": {"slowest_spectral_radius": 1.2}}})",
+         "design.required_margins.slowest_spectral_radius: expected a spectral radius in (0, 1]"},
+        {"disk_negative.json", R"({"design": {"required_margins": {"disk_margin": -0.1}}})",
+         "design.required_margins.disk_margin: expected a disk margin in [0, 2)"},
+        {"cancellation_type.json", R"({"design": {"required_margins": {"no_cancellation": 1}}})",
+         "design.required_margins.no_cancellation: expected true or false"},
+        {"seeds_type.json", R"({"design": {"search": {"seeds": {}}}})",
+         "design.search.seeds: expected an array of design choices"},
+        {"seed_missing_key.json", R"({"design": {"search": {"seeds": [{"angle_gain_scale": [1, 1, 1]}]}}})",
+         "design.search.seeds[0]: missing required key 'rate_gain_scale'"},
+        {"seed_bad_factor.json",
+         R"({"design": {"search": {"seeds": [{"angle_gain_scale": [1, 0, 1], "rate_gain_scale": [1, 1, 1],
+             "observer_eigenvalues": [0.9, 0.9, 0.9], "omega0_rad_s": 0.3, "predictor_order": 1, "filter_pole": 0}]}}})",
+         "design.search.seeds[0].angle_gain_scale[1]: expected a number > 0"},
     };
     for (const Case &c : cases) {
         CAPTURE(c.name);

@@ -82,7 +82,7 @@ def bode(w, l, margins, title, path):
             ax.grid(True, which="both", lw=0.3)
     fig.suptitle(f"{title}: Bode plots of the loop at the plant input, one channel at a time")
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=80)
     plt.close(fig)
 
 
@@ -107,7 +107,7 @@ def nyquist(w, l, margins, title, path):
                  f"disk margin {disk['alpha']:.3f}: gain {disk['gain'][0]:.2f}..{disk['gain'][1]:.2f}, "
                  f"+-{disk['phase_deg']:.1f} deg", fontsize=9)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=80)
     plt.close(fig)
 
 
@@ -133,7 +133,7 @@ def sigma(columns, margins, title, path):
     ax.legend(loc="lower left", fontsize=8)
     ax.set_title(f"{title}: S and T at the plant input", fontsize=10)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=80)
     plt.close(fig)
 
 
@@ -162,6 +162,7 @@ def steps(path_csv, margins, title, path):
         ax.set_title(f"{axis}: nominal rise {rise:.2f} s, overshoot {over:.1f} %, "
                      f"settling {'-' if settle is None else f'{settle:.2f} s'}", fontsize=9)
         ax.set_xlabel("t [s]")
+        ax.set_xlim(0, 20)
         ax.set_ylim(-1, 8)
         ax.grid(True, lw=0.3)
     grid[0].set_ylabel("angle [deg]")
@@ -170,7 +171,7 @@ def steps(path_csv, margins, title, path):
     fig.suptitle(f"{title}: 5 deg steps at t = 1 s (band: 2 %)"
                  + (f"; unstable, not drawn: {', '.join(unstable)}" if unstable else ""))
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=80)
     plt.close(fig)
 
 

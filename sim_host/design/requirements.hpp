@@ -22,6 +22,9 @@ struct Requirements {
     double slowest_spectral_radius = 1;
     double disk_margin = 0;  ///< [-] the multi-loop disk margin at the input, nominal, at least this
     bool feedforward_not_worse = false;  ///< with feedforward, no axis tracks worse than without it
+    /// On every axis the paper scenario's error is at least each of its parts, from the
+    /// reference alone and from the disturbance alone (tracking.hpp): they do not cancel.
+    bool no_cancellation = false;
 };
 
 /// One property of the real plant off nominal, the others nominal.

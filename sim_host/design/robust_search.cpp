@@ -105,10 +105,21 @@ public:
             c.failed_check = "invalid design";
             return false;
         }
-        c.plain = paper_scenario_tracking(d, false);
-        c.feedforward = paper_scenario_tracking(d, true);
+        bool cancels = false;
+        if (required_.no_cancellation) {
+            const TrackingSplit split = paper_scenario_split(d);
+            c.plain = split.both;
+            c.feedforward = split.both_feedforward;
+            for (size_t a = 0; a < 3; ++a)
+                cancels = cancels || split.diverged ||
+                          c.plain.rms_deg[a] < (1 - 1e-9) * std::max(split.reference_alone.rms_deg[a],
+                                                                     split.disturbance_alone.rms_deg[a]);
+        } else {
+            c.plain = paper_scenario_tracking(d, false);
+            c.feedforward = paper_scenario_tracking(d, true);
+        }
         c.score = 0;
-        c.beats_comparison = !c.plain.diverged && !c.feedforward.diverged;
+        c.beats_comparison = !c.plain.diverged && !c.feedforward.diverged && !cancels;
         for (size_t a = 0; a < 3; ++a) {
             c.score = std::max(c.score, c.plain.rms_deg[a] / reference_.rms_deg[a]);
             c.beats_comparison = c.beats_comparison && c.plain.rms_deg[a] < comparison_plain_.rms_deg[a] &&

@@ -13,7 +13,8 @@
 // reference design's (the paper's) in the paper scenario, which has no feedforward.
 // Feasible: better than the comparison design (`corrected` with the paper's gains) on every
 // axis of that scenario (and with feedforward too if required; with feedforward no worse
-// than without, if required), and the margins at every required check point. The run with
+// than without, if required; without its reference and disturbance errors cancelling, if
+// required), and the margins at every required check point. The run with
 // feedforward is always recorded.
 //
 // Method, and why: the constraints are spectral radii and a disk margin, non-smooth and

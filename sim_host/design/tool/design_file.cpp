@@ -75,6 +75,7 @@ void read_required(const json &j, Requirements &r) {
     if (const json *v = o.find("feedforward_too")) r.feedforward_too = boolean(*v, o.key_path("feedforward_too"));
     if (const json *v = o.find("feedforward_not_worse"))
         r.feedforward_not_worse = boolean(*v, o.key_path("feedforward_not_worse"));
+    if (const json *v = o.find("no_cancellation")) r.no_cancellation = boolean(*v, o.key_path("no_cancellation"));
     if (const json *v = o.find("slowest_spectral_radius"))
         r.slowest_spectral_radius = number_in(*v, o.key_path("slowest_spectral_radius"), 0, 1, true, false,
                                               "a spectral radius in (0, 1]");

@@ -12,7 +12,7 @@
 //       "plant_mass_kg": [lo, hi], "input_gain": [lo, hi],
 //       "slowest_spectral_radius": 1,             damping: rho at most this at every check point
 //       "disk_margin": 0,                         the multi-loop disk margin at the input, at least
-//       "feedforward_too": false, "feedforward_not_worse": false},
+//       "feedforward_too": false, "feedforward_not_worse": false, "no_cancellation": false},
 //     "search": {"latin_hypercube_samples": N, "compass_max_evaluations": N, "seed": N,
 //                "seeds": [{"angle_gain_scale": [3], "rate_gain_scale": [3],
 //                           "observer_eigenvalues": [3], "omega0_rad_s": w, "predictor_order": r,

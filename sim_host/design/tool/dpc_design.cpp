@@ -115,12 +115,13 @@ std::string robust_design(DesignFile &f, const BuiltDesign &built, std::string &
     if (q.disk_margin > 0) std::snprintf(disk, sizeof disk, ", disk margin >= %g", q.disk_margin);
     char line[600];
     std::snprintf(line, sizeof line,
-                  "Robust search (design.required_margins: delay h%+g .. h%+g, mass %g .. %g kg, input gain %g .. %g%s%s%s%s)\n"
+                  "Robust search (design.required_margins: delay h%+g .. h%+g, mass %g .. %g kg, input gain %g .. %g%s%s%s%s%s)\n"
                   "  %zu designs visited, %d spectral radii, %d disk margins, %.1f s; last-60 %% RMS of the paper scenario "
                   "phi / theta / psi [deg]:\n",
                   q.delay_lo, q.delay_hi, q.mass_lo_kg, q.mass_hi_kg, q.gain_lo, q.gain_hi,
                   damping, disk,
                   q.feedforward_too ? ", feedforward too" : "", q.feedforward_not_worse ? ", feedforward not worse" : "",
+                  q.no_cancellation ? ", no cancellation" : "",
                   r.visited.size(), r.spectral_radii, r.disk_margins, r.seconds);
     summary = line;
     summary += tracking_text("the file's design", r.reference_plain, r.reference_feedforward);

@@ -16,7 +16,7 @@
 #include "dpc/paper_config.hpp"
 #include "riccati.hpp"
 #include "robust_search.hpp"
-#include "support/paper_fixture.hpp"
+#include "support/design_fixture.hpp"
 
 using namespace dpc;
 using namespace dpc::test;
@@ -179,14 +179,7 @@ TEST_CASE("design-file mistakes are refused with a message naming the file and t
 
 TEST_CASE("robust.json is the robust search's design that test_design_robust.cpp simulates at the edges") {
     const dd::BuiltDesign b = built_from(kDesigns + "robust.json");
-    dd::DesignChoice c;  // the same rounded choice as test_design_robust.cpp
-    c.scale_rows({{1.0264, 1.1313, 3.4581}});
-    c.observer_eigenvalue = {{0.98015, 0.99674, 0.98224}};
-    c.omega0_rad_s = 0.3296;
-    c.predictor_order = 0;
-    c.filter_pole = 0.99062;
-    ParamsD searched;
-    REQUIRE(dd::design_from_choice(paper_params(), c, searched) == "");
+    const ParamsD searched = robust_json_design();  // the same rounded choice as test_design_robust.cpp
     CHECK((b.design.K - searched.K).cwiseAbs().maxCoeff() <= 1e-15);  // K's rows written as decimal products
     CHECK(b.design.L == searched.L);
     CHECK(b.design.A == searched.A);

@@ -153,14 +153,7 @@ TEST_CASE("the paper scenario's error splits by superposition, and feedforward l
     // The robust design (robust.json's choice): its pitch errors from the reference and from
     // the disturbance share the frequency 0.001 pi per sample and nearly cancel, which is why
     // feedforward, removing the reference part, makes its pitch worse.
-    dd::DesignChoice c;
-    c.scale_rows({{1.0264, 1.1313, 3.4581}});
-    c.observer_eigenvalue = {{0.98015, 0.99674, 0.98224}};
-    c.omega0_rad_s = 0.3296;
-    c.predictor_order = 0;
-    c.filter_pole = 0.99062;
-    ParamsD robust;
-    REQUIRE(dd::design_from_choice(paper_params(), c, robust) == "");
+    const ParamsD robust = robust_json_design();
     for (const ParamsD &p : {paper_params(), robust}) {
         const dd::TrackingSplit s = dd::paper_scenario_split(p);
         REQUIRE_FALSE(s.diverged);

@@ -15,17 +15,7 @@ namespace dd = dpc::design;
 
 namespace {
 
-ParamsD robust_design() {
-    dd::DesignChoice c;
-    c.scale_rows({{1.0264, 1.1313, 3.4581}});
-    c.observer_eigenvalue = {{0.98015, 0.99674, 0.98224}};
-    c.omega0_rad_s = 0.3296;
-    c.predictor_order = 0;
-    c.filter_pole = 0.99062;
-    ParamsD d;
-    REQUIRE(dd::design_from_choice(paper_params(), c, d) == "");
-    return d;
-}
+ParamsD robust_design() { return robust_json_design(); }
 
 const dd::Requirements kRequired{};  // h-2..h+2, 8..15 kg, 0.5..2
 

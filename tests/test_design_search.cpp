@@ -8,7 +8,7 @@
 
 #include "closed_loop.hpp"
 #include "robust_search.hpp"
-#include "support/paper_fixture.hpp"
+#include "support/design_fixture.hpp"
 
 using namespace dpc;
 using namespace dpc::test;
@@ -74,13 +74,7 @@ TEST_CASE("the search's damping and disk-margin requirements: every design it ca
     dd::SearchSettings s;
     s.latin_hypercube_samples = 8;
     s.compass_max_evaluations = 24;
-    dd::DesignChoice robust;  // robust.json's choice: feasible here, so the compass has a start
-    robust.scale_rows({{1.0264, 1.1313, 3.4581}});
-    robust.observer_eigenvalue = {{0.98015, 0.99674, 0.98224}};
-    robust.omega0_rad_s = 0.3296;
-    robust.predictor_order = 0;
-    robust.filter_pole = 0.99062;
-    s.seeds = {robust};
+    s.seeds = {robust_json_choice()};  // feasible here, so the compass has a start
     int progress_calls = 0;
     s.on_progress = [&](const dd::SearchProgress &p) {
         ++progress_calls;

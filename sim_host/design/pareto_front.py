@@ -10,10 +10,12 @@ design.required_margins: delay h-2 .. h+2 fractional included, mass 8 .. 15 kg, 
 
     dpc_design OUT_DIR/<series>/g<g>/design.json --robust --visited visited.csv --study study.json
 
-for two series: `plain` (the requirements above) and `ff_not_worse` (also: with
-feedforward no axis tracks worse than without, which rules out designs whose reference and
-disturbance errors cancel in the paper scenario, where the pitch reference and the
-disturbance share one frequency). The rungs run from the strictest down, each seeded with
+for three series: `plain` (the requirements above), `ff_not_worse` (also: with feedforward
+no axis tracks worse than without) and `no_cancellation` (also: on every axis the error is
+at least each of its parts from the reference and from the disturbance). The last two rule
+out designs whose reference and disturbance errors cancel in the paper scenario, where the
+pitch reference and the disturbance share one frequency. A rung whose design file is
+unchanged and whose visited.csv exists is read back instead of searched again. The rungs run from the strictest down, each seeded with
 the best designs of the stricter ones (feasible for it too), so that a front cannot rise as
 the requirement loosens. Then draws OUT_DIR/front.png (the best worst-axis tracking of the
 paper scenario relative to the paper design, against g) and writes OUT_DIR/front.csv. A rung
@@ -38,8 +40,10 @@ PAPER = os.path.join(HERE, "designs", "paper.json")
 DAMPING = 0.998
 
 
-SERIES = {"plain": {}, "ff_not_worse": {"feedforward_not_worse": True}}
-LABELS = {"plain": "paper scenario, no feedforward", "ff_not_worse": "and feedforward not worse"}
+SERIES = {"plain": {}, "ff_not_worse": {"feedforward_not_worse": True},
+          "no_cancellation": {"feedforward_not_worse": True, "no_cancellation": True}}
+LABELS = {"plain": "paper scenario, no feedforward", "ff_not_worse": "and feedforward not worse",
+          "no_cancellation": "and no cancellation of reference and disturbance errors"}
 AXES = ["roll", "pitch", "yaw"]
 
 
@@ -75,8 +79,12 @@ def run_rung(exe, out, g, extra, seeds, quick):
     folder = os.path.join(out, f"g{g:g}")
     os.makedirs(folder, exist_ok=True)
     path = os.path.join(folder, "design.json")
+    text = json.dumps(design_file(g, extra, seeds, quick), indent=1)
+    visited = os.path.join(folder, "visited.csv")
+    if os.path.exists(visited) and os.path.exists(path) and open(path).read() == text:
+        return best_feasible(visited)  # this very search ran before: its designs are on disk
     with open(path, "w") as f:
-        json.dump(design_file(g, extra, seeds, quick), f, indent=1)
+        f.write(text)
     with open(os.path.join(folder, "dpc_design.txt"), "w") as log:
         rc = subprocess.run([exe, path, "--robust", "--visited", os.path.join(folder, "visited.csv"), "--study",
                              os.path.join(folder, "study.json")], stdout=log, stderr=subprocess.DEVNULL).returncode
@@ -91,13 +99,15 @@ def main():
     parser.add_argument("out")
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--rungs", default="2.5,2.2,2.0,1.9,1.7,1.5,1.3")
+    parser.add_argument("--series", default=",".join(SERIES))
     args = parser.parse_args()
     exe = os.path.join(args.build, "sim_host", "design", "dpc_design")
     rungs = sorted((float(g) for g in args.rungs.split(",")), reverse=True)
     os.makedirs(args.out, exist_ok=True)
     start = time.time()
     results = {}
-    for name, extra in SERIES.items():
+    for name in args.series.split(","):
+        extra = SERIES[name]
         results[name], seeds = [], []
         for i, g in enumerate(rungs):
             best = run_rung(exe, os.path.join(args.out, name), g, extra, seeds, args.quick)

@@ -9,9 +9,29 @@
 #include <doctest/doctest.h>
 
 #include "mismatched_plant.hpp"
+#include "robust_search.hpp"
 #include "support/paper_fixture.hpp"
 
 namespace dpc::test {
+
+/// robust.json's choice (the earlier robust search's, rounded to 5 digits): the one home of
+/// these numbers in the tests.
+inline design::DesignChoice robust_json_choice() {
+    design::DesignChoice c;
+    c.scale_rows({{1.0264, 1.1313, 3.4581}});
+    c.observer_eigenvalue = {{0.98015, 0.99674, 0.98224}};
+    c.omega0_rad_s = 0.3296;
+    c.predictor_order = 0;
+    c.filter_pole = 0.99062;
+    return c;
+}
+
+/// robust.json's design, from its choice on the paper design.
+inline ParamsD robust_json_design() {
+    ParamsD d;
+    REQUIRE(design::design_from_choice(paper_params(), robust_json_choice(), d) == "");
+    return d;
+}
 
 /// x(0) and the plant's past commands u(-1) .. u(-h_p - 1) off the trim, from `seed`.
 inline design::MismatchedPlant plant_from_random_start(const design::TruePlant &plant, const VecU &trim_input,

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The Pareto front of the robust design: best tracking against the required input gain.
 
-    pareto_front.py BUILD_DIR OUT_DIR [--quick] [--rungs 2.5,2.2,...]
+    pareto_front.py BUILD_DIR OUT_DIR [--quick] [--rungs 2.5,2.2,...] [--series plain,ff_not_worse,...]
 
 For each upper input-gain requirement g (the rungs, default 2.5 2.2 2.0 1.9 1.7 1.5 1.3),
 writes OUT_DIR/<series>/g<g>/design.json (sim_host/design/designs/paper.json with
@@ -10,9 +10,9 @@ design.required_margins: delay h-2 .. h+2 fractional included, mass 8 .. 15 kg, 
 
     dpc_design OUT_DIR/<series>/g<g>/design.json --robust --visited visited.csv --study study.json
 
-for three series: `plain` (the requirements above), `ff_not_worse` (also: with feedforward
-no axis tracks worse than without) and `no_cancellation` (also: on every axis the error is
-at least each of its parts from the reference and from the disturbance). The last two rule
+for the series `plain` (the requirements above) and `ff_not_worse` (also: with feedforward
+no axis tracks worse than without); `--series` may add `no_cancellation` (also: on every
+axis the error is at least each of its parts from the reference and from the disturbance). The last two rule
 out designs whose reference and disturbance errors cancel in the paper scenario, where the
 pitch reference and the disturbance share one frequency. A rung whose design file is
 unchanged and whose visited.csv exists is read back instead of searched again. The rungs run from the strictest down, each seeded with
@@ -99,7 +99,7 @@ def main():
     parser.add_argument("out")
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--rungs", default="2.5,2.2,2.0,1.9,1.7,1.5,1.3")
-    parser.add_argument("--series", default=",".join(SERIES))
+    parser.add_argument("--series", default="plain,ff_not_worse")
     args = parser.parse_args()
     exe = os.path.join(args.build, "sim_host", "design", "dpc_design")
     rungs = sorted((float(g) for g in args.rungs.split(",")), reverse=True)

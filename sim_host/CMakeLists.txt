@@ -43,12 +43,16 @@ target_link_libraries(dpc_bench PRIVATE dpc_study)
 target_include_directories(dpc_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bench)
 dpc_set_warnings(dpc_bench)
 
+# The host tools' one thread pool (parallel/parallel.hpp).
+find_package(Threads REQUIRED)
+add_library(dpc_parallel INTERFACE)
+target_include_directories(dpc_parallel INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/parallel)
+target_link_libraries(dpc_parallel INTERFACE Threads::Threads)
+
 # The Monte Carlo campaign (dpc_campaign): perturbed plants, every controller, shards.
 add_library(dpc_campaign_lib STATIC campaign/campaign.cpp)
 target_include_directories(dpc_campaign_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/campaign)
-target_link_libraries(dpc_campaign_lib PUBLIC dpc_study)
-find_package(Threads REQUIRED)
-target_link_libraries(dpc_campaign_lib PUBLIC Threads::Threads)
+target_link_libraries(dpc_campaign_lib PUBLIC dpc_study dpc_parallel)
 dpc_set_warnings(dpc_campaign_lib)
 dpc_host_tool(dpc_campaign_lib)
 add_executable(dpc_campaign campaign/dpc_campaign.cpp)

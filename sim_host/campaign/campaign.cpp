@@ -10,8 +10,8 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
-#include <thread>
 
+#include "parallel.hpp"
 #include "sim/plant/measurement_noise.hpp"
 #include "sim/study_controller.hpp"
 
@@ -151,25 +151,20 @@ RunRecord fly(const CampaignSpec &spec, const RunDraw &draw, Mode mode) {
     return rec;
 }
 
-std::vector<RunRecord> run_campaign(const CampaignSpec &spec, long first, long last, unsigned threads) {
+std::vector<RunRecord> run_campaign(const CampaignSpec &spec, long first, long last, unsigned threads,
+                                    const CampaignProgress &progress) {
     const long runs = last > first ? last - first : 0;
     const size_t per_run = spec.modes.size();
     std::vector<RunRecord> records(static_cast<size_t>(runs) * per_run);
-    std::atomic<long> next{0};
-    // each thread takes the next run index from a shared counter and writes its records to
-    // their fixed places, so the result does not depend on the scheduling
-    auto worker = [&] {
-        for (long i = next++; i < runs; i = next++) {
-            const RunDraw draw = draw_run(spec, first + i);
-            for (size_t m = 0; m < per_run; ++m)
-                records[static_cast<size_t>(i) * per_run + m] = fly(spec, draw, spec.modes[m]);
-        }
-    };
-    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
-    for (std::thread &t : pool) t.join();
+    std::atomic<long> done{0};
+    // Each run writes its records to their fixed places: the result does not depend on the scheduling.
+    parallel_for(static_cast<int>(runs), static_cast<int>(threads), [&](int i) {
+        const RunDraw draw = draw_run(spec, first + i);
+        for (size_t m = 0; m < per_run; ++m)
+            records[static_cast<size_t>(i) * per_run + m] = fly(spec, draw, spec.modes[m]);
+        const long finished = ++done;
+        if (progress) progress(finished, runs);
+    });
     return records;
 }
 

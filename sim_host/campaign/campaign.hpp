@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -65,9 +66,13 @@ Study<double> study_of_run(const CampaignSpec &spec, const RunDraw &draw);
 /// Flies run i in `mode`.
 RunRecord fly(const CampaignSpec &spec, const RunDraw &draw, Mode mode);
 
+/// Called after each run, from the worker that flew it: runs done so far, and of how many.
+using CampaignProgress = std::function<void(long done, long total)>;
+
 /// Runs [first, last) of the campaign in every mode, on `threads` threads (0: every core),
 /// ordered by run index then mode. The same records whatever the thread count.
-std::vector<RunRecord> run_campaign(const CampaignSpec &spec, long first, long last, unsigned threads);
+std::vector<RunRecord> run_campaign(const CampaignSpec &spec, long first, long last, unsigned threads,
+                                    const CampaignProgress &progress = {});
 
 /// Per mode: the bounded fraction, its split by delay error, and the median and 95th
 /// percentile of the last-60 % RMS per axis (an unbounded run counts as infinite).

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <mutex>
 #include <set>
 #include <string>
 #include <vector>
@@ -250,7 +251,16 @@ int main(int argc, char **argv) {
     const long first = spec.runs * shard / shards, last = spec.runs * (shard + 1) / shards;
     const unsigned workers = threads > 0 ? static_cast<unsigned>(threads) : std::max(1u, std::thread::hardware_concurrency());
     const auto t0 = std::chrono::steady_clock::now();
-    const std::vector<RunRecord> records = run_campaign(spec, first, last, workers);
+    std::mutex report;
+    double last_report = 0;
+    const std::vector<RunRecord> records = run_campaign(spec, first, last, workers, [&](long done, long total) {
+        const double now = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const std::lock_guard<std::mutex> lock(report);
+        if (done == total || now - last_report >= 5) {  // stage, count, elapsed, every 5 s and at the end
+            last_report = now;
+            std::fprintf(stderr, "dpc_campaign: flying runs %ld/%ld, %.0f s\n", done, total, now);
+        }
+    });
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("runs %ld..%ld of %ld, %zu controllers, %u threads: %.1f s\n", first, last - 1, spec.runs,
                 spec.modes.size(), workers, seconds);

@@ -16,10 +16,8 @@ add_library(dpc_designlib STATIC
   tracking.cpp
   robust_search.cpp)
 target_include_directories(dpc_designlib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dpc_designlib PUBLIC dpc::core dpc::sim)
+target_link_libraries(dpc_designlib PUBLIC dpc::core dpc::sim dpc_parallel)
 dpc_set_warnings(dpc_designlib)
-find_package(Threads REQUIRED)
-target_link_libraries(dpc_designlib PUBLIC Threads::Threads)
 
 # Figures of the engine (benchmarks print, tests do not time): margins of the paper design,
 # the cost of one spectral radius and of a margin report, and the robust search.

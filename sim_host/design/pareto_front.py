@@ -20,7 +20,8 @@ the best designs of the stricter ones (feasible for it too), so that a front can
 the requirement loosens. Then draws OUT_DIR/front.png (the best worst-axis tracking of the
 paper scenario relative to the paper design, against g) and writes OUT_DIR/front.csv. A rung
 without a feasible design is drawn as such. --quick runs a small search (the pipeline, not
-the front). Progress (series, rung, elapsed) goes to stderr.
+the front). The shipped recommended design is drawn too, from dpc_design's report of it.
+Progress (series, rung, elapsed) goes to stderr.
 """
 import argparse
 import csv
@@ -93,6 +94,24 @@ def run_rung(exe, out, g, extra, seeds, quick):
     return best_feasible(os.path.join(folder, "visited.csv"))
 
 
+def recommended_point(exe, out):
+    """The shipped recommended design (input gain up to 1.7): its paper-scenario score, from
+    the split that dpc_design reports for it and for the paper design (double, as the search's)."""
+    both = {}
+    for name in ("paper", "recommended"):
+        folder = os.path.join(out, name)
+        os.makedirs(folder, exist_ok=True)
+        report = os.path.join(folder, "report.json")
+        with open(os.path.join(folder, "dpc_design.txt"), "w") as log:
+            subprocess.run([exe, os.path.join(HERE, "designs", f"{name}.json"), "--report", report], stdout=log,
+                           stderr=subprocess.STDOUT, check=True)
+        with open(report) as f:
+            both[name] = json.load(f)["margins"]["proposed"]["tracking_split"]["both"]
+    with open(os.path.join(HERE, "designs", "recommended.json")) as f:
+        g = json.load(f)["design"]["required_margins"]["input_gain"][1]
+    return g, max(r / p for r, p in zip(both["recommended"], both["paper"]))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("build")
@@ -126,11 +145,13 @@ def main():
                 w.writerow([name, g, int(b is not None)]
                            + ([b["score"], b["rms_phi_deg"], b["rms_theta_deg"], b["rms_psi_deg"], b["ff_rms_phi_deg"],
                                b["ff_rms_theta_deg"], b["ff_rms_psi_deg"]] if b else [""] * 7))
-    draw(results, os.path.join(args.out, "front.png"), args.quick)
+    draw(results, recommended_point(exe, args.out), os.path.join(args.out, "front.png"), args.quick)
 
 
-def draw(results, path, quick):
-    fig, ax = plt.subplots(figsize=(8.5, 5.2))
+def draw(results, recommended, path, quick):
+    fig, ax = plt.subplots(figsize=(12, 5.2))
+    ax.plot([recommended[0]], [recommended[1]], "k*", ms=12,
+            label=f"recommended.json: {recommended[1]:.2f}x\n(disk margin 0.5, feedforward\nnot worse; a longer search)")
     for k, (name, rows) in enumerate(results.items()):
         found = sorted((g, float(b["score"])) for g, b in rows if b)
         if found:
@@ -138,10 +159,10 @@ def draw(results, path, quick):
             for g, s in found:
                 ax.annotate(f"{s:.2f}x", (g, s), textcoords="offset points", xytext=(0, 7 if k == 0 else -13),
                             ha="center", fontsize=8, color=f"C{k}")
-        for g in (g for g, b in rows if not b):
-            ax.axvline(g, color=f"C{k}", ls=":", lw=1)
-            ax.annotate(f"none found ({name})", (g, 0.98), xycoords=("data", "axes fraction"), rotation=90, va="top",
-                        ha="right", color=f"C{k}", fontsize=7)
+        missing = [g for g, b in rows if not b]
+        if missing:
+            ax.plot(missing, [0.03 + 0.05 * k] * len(missing), "x", color=f"C{k}", ms=9, mew=2,
+                    transform=ax.get_xaxis_transform(), label=f"no feasible design found ({name})")
     ax.axhline(1, color="0.5", lw=0.8)
     ax.axhline(1.5, color="g", lw=0.8, ls="--", label="target: 1.5x")
     ax.axvline(1.148, color="k", lw=0.8, ls="--", label="paper design's own edge (1.148)")
@@ -149,7 +170,7 @@ def draw(results, path, quick):
     ax.set_ylabel("worst axis RMS / paper design's")
     ax.set_title("Robust designs: tracking against the required gain margin" + (" (quick search)" if quick else ""))
     ax.grid(True, lw=0.3)
-    ax.legend(fontsize=8, loc="upper left")
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

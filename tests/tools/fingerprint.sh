@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Fingerprints of every result that a refactoring must leave bit-identical: the dpc_sim
-# study (all five controllers, float and double, and its variants), the host flight loop
-# of every mode, and, where the cross builds exist, the target scenario checksums and the
+# study (all five controllers, float and double, and its variants), the design reports of
+# the shipped designs (margins and flying qualities), the host flight loop of every mode,
+# and, where the cross builds exist, the target scenario checksums and the
 # quick benchmark's instruction counts. One line per result: "<name> <sha256 or figure>".
 #
 #   tests/tools/fingerprint.sh [SOURCE_DIR] > fingerprints.txt
@@ -32,6 +33,15 @@ study zoh --discretization zoh --precision double
 study mass15 --mass 15
 study plant_mass12 --plant-mass 12 --precision double
 study order1 --omega0 0.5 --order 1
+
+design="$src/build/sim_host/design/dpc_design"
+if [ -x "$design" ]; then
+  for d in paper lqr robust recommended; do
+    "$design" "$src/sim_host/design/designs/$d.json" --report "$work/design_$d.json" > "$work/design_$d.txt"
+    echo "design/$d/report.json $(sha256sum "$work/design_$d.json" | cut -d' ' -f1)"
+    echo "design/$d/report.txt $(sed "s|$src/||" "$work/design_$d.txt" | sha256sum | cut -d' ' -f1)"
+  done
+fi
 
 for mode in proposed dob-hold corrected classic none; do
   echo "fc_host/$mode $("$fc/fc_scenario_host" --mode "$mode" --steps 2000 --rows | grep -v "^dpc_step cost" | sed "s/ sizeof(dpc_t)=[0-9]*//" | sha256sum | cut -d' ' -f1)"

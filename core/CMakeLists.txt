@@ -54,7 +54,7 @@ if(DOXYGEN_FOUND)
   add_custom_target(docs
     COMMAND "${DOXYGEN_EXECUTABLE}" "${CMAKE_CURRENT_BINARY_DIR}/Doxyfile"
     COMMAND "${CMAKE_COMMAND}" -E echo "API reference: ${DPC_DOCS_OUTPUT}/html/index.html"
-    DEPENDS include/dpc/dpc.h docs/Doxyfile.in
+    DEPENDS include/dpc/dpc.h include/dpc/dpc_status.h docs/Doxyfile.in
     COMMENT "Doxygen: the C API reference of dpc.h"
     VERBATIM)
 endif()

@@ -72,14 +72,14 @@ dpc_status_t init_with(void (*edit)(dpc_config_t &)) {
 
 TEST_CASE("every status has its own sentence and unknown codes are named as such") {
     std::set<std::string> sentences;
-    for (int code = 0; code >= -22; --code) {
+    for (int code = DPC_OK; code >= DPC_STATUS_MIN; --code) {
         const char *s = status_str_from_int(code);
         REQUIRE(s != nullptr);
         CHECK(std::string(s) != "unknown status code");
         sentences.insert(s);
     }
-    CHECK(sentences.size() == 23);
-    CHECK(std::string(status_str_from_int(-23)) == "unknown status code");
+    CHECK(sentences.size() == static_cast<size_t>(DPC_OK - DPC_STATUS_MIN + 1));
+    CHECK(std::string(status_str_from_int(DPC_STATUS_MIN - 1)) == "unknown status code");
     CHECK(std::string(status_str_from_int(5)) == "unknown status code");
     CHECK(std::string(status_str_from_int(-100000)) == "unknown status code");
     CHECK(std::string(dpc_mode_str(DPC_MODE_DOB_HOLD)) == "dob-hold");

@@ -36,13 +36,6 @@ static_assert(sizeof(dpc_t) - sizeof(Storage) <= 256, "DPC_STORAGE_BYTES wastes 
 static_assert(alignof(Storage) <= alignof(dpc_t), "dpc_t is under-aligned for the controller");
 static_assert(DPC_MAX_DELAY >= 1 && DPC_MAX_DELAY <= 65535, "DPC_MAX_DELAY must fit delay_steps (uint16_t)");
 
-static_assert(static_cast<int>(dpc::Status::StepOverflow) == DPC_ERR_STEP_OVERFLOW, "status tables disagree");
-static_assert(static_cast<int>(dpc::Status::NullPointer) == DPC_ERR_NULL_POINTER, "status tables disagree");
-static_assert(static_cast<int>(dpc::Status::PrecomputeOverflow) == DPC_ERR_PRECOMPUTE_OVERFLOW, "status tables disagree");
-static_assert(static_cast<int>(dpc::Status::MisalignedStorage) == DPC_ERR_MISALIGNED, "status tables disagree");
-static_assert(static_cast<int>(dpc::Status::BadFilterPole) == DPC_ERR_FILTER_POLE, "status tables disagree");
-static_assert(static_cast<int>(dpc::Status::HorizonAmplification) == DPC_ERR_HORIZON_AMPLIFICATION, "status tables disagree");
-static_assert(static_cast<int>(dpc::Status::DropoutLimit) == DPC_ERR_DROPOUT_LIMIT, "status tables disagree");
 static_assert(static_cast<int>(dpc::Mode::None) == DPC_MODE_NONE, "mode tables disagree");
 
 static_assert(alignof(Storage) <= DPC_STORAGE_ALIGNMENT, "the alignment check is weaker than the controller needs");

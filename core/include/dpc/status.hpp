@@ -1,33 +1,36 @@
-// Result codes of every fallible core operation. The numeric values are the C API's
-// dpc_status_t values (checked there by static_assert), so one table serves both.
+// Result codes of every fallible core operation: the C API's dpc_status_t (dpc_status.h,
+// where each is documented), the one table of codes, as a C++ enum; and the one sentence of
+// each, behind dpc_status_str().
 #pragma once
+
+#include "dpc/dpc_status.h"
 
 namespace dpc {
 
 enum class Status : int {
-    Ok = 0,
-    NullPointer = -1,             ///< a required pointer argument was NULL
-    NotInitialized = -2,          ///< the controller storage was never successfully initialized
-    BadSamplePeriod = -3,         ///< T not finite or T <= 0
-    DelayOutOfRange = -4,         ///< h = 0 or h > capacity
-    DelayNotWhole = -5,           ///< h_c / T is not a whole number (within 1e-9 relative)
-    OrderOutOfRange = -6,         ///< predictor order above the compiled maximum, or r > h - 2
-    BadOmega0 = -7,               ///< omega0 not finite, <= 0, or omega0 T >= 2 (predictor unstable)
-    BadMode = -8,                 ///< mode is not one of the five modes
-    NonFiniteConfig = -9,         ///< a NaN or Inf in A, B, K, L or M_d
-    BadInputLimits = -10,         ///< u_min > u_max, NaN, u_min = +Inf or u_max = -Inf
-    ClosedLoopNotSchur = -11,     ///< A - B K is not Schur stable
-    ObserverNotSchur = -12,       ///< I - L B is not Schur stable
-    BadModelParams = -13,         ///< helicopter parameters non-finite or non-physical
-    PrecomputeOverflow = -14,     ///< A^h or A^i B overflowed at init
-    NonFiniteState = -15,         ///< x(k) holds a NaN or Inf
-    NonFiniteReference = -16,     ///< x_d(k+h) holds a NaN or Inf
-    NonFiniteFeedforward = -17,   ///< u_ff holds a NaN or Inf
-    StepOverflow = -18,           ///< finite inputs, but the step's arithmetic overflowed
-    MisalignedStorage = -19,      ///< C API: the dpc_t pointer is not 16-byte aligned
-    BadFilterPole = -20,          ///< robustness filter pole not finite or outside 0 <= p < 1
-    HorizonAmplification = -21,   ///< max_{p<=h} ||A^p|| above kMaxHorizonAmplification (constant-time horizon)
-    DropoutLimit = -22,           ///< step_dropout: beyond max_dropouts, or no measurement yet
+    Ok = DPC_OK,
+    NullPointer = DPC_ERR_NULL_POINTER,
+    NotInitialized = DPC_ERR_NOT_INITIALIZED,
+    BadSamplePeriod = DPC_ERR_SAMPLE_PERIOD,
+    DelayOutOfRange = DPC_ERR_DELAY_RANGE,
+    DelayNotWhole = DPC_ERR_DELAY_NOT_WHOLE,
+    OrderOutOfRange = DPC_ERR_ORDER_RANGE,
+    BadOmega0 = DPC_ERR_OMEGA0,
+    BadMode = DPC_ERR_MODE,
+    NonFiniteConfig = DPC_ERR_NONFINITE_CONFIG,
+    BadInputLimits = DPC_ERR_INPUT_LIMITS,
+    ClosedLoopNotSchur = DPC_ERR_CLOSED_LOOP_UNSTABLE,
+    ObserverNotSchur = DPC_ERR_OBSERVER_UNSTABLE,
+    BadModelParams = DPC_ERR_MODEL_PARAMS,
+    PrecomputeOverflow = DPC_ERR_PRECOMPUTE_OVERFLOW,
+    NonFiniteState = DPC_ERR_NONFINITE_STATE,
+    NonFiniteReference = DPC_ERR_NONFINITE_REFERENCE,
+    NonFiniteFeedforward = DPC_ERR_NONFINITE_FEEDFORWARD,
+    StepOverflow = DPC_ERR_STEP_OVERFLOW,
+    MisalignedStorage = DPC_ERR_MISALIGNED,
+    BadFilterPole = DPC_ERR_FILTER_POLE,
+    HorizonAmplification = DPC_ERR_HORIZON_AMPLIFICATION,
+    DropoutLimit = DPC_ERR_DROPOUT_LIMIT,
 };
 
 constexpr bool ok(Status s) { return s == Status::Ok; }
@@ -65,5 +68,23 @@ constexpr const char *status_string(Status s) {
     }
     return "unknown status code";
 }
+
+namespace detail {
+constexpr bool same_text(const char *a, const char *b) {
+    for (; *a != '\0' && *a == *b; ++a) ++b;
+    return *a == *b;
+}
+/// Every code DPC_STATUS_MIN .. DPC_OK has a sentence of its own (and the C enum no code
+/// that the C++ one lacks: an unnamed value would fall through to "unknown status code").
+constexpr bool every_status_named() {
+    for (int c = DPC_STATUS_MIN; c <= DPC_OK; ++c) {
+        if (same_text(status_string(static_cast<Status>(c)), "unknown status code")) return false;
+        for (int d = c + 1; d <= DPC_OK; ++d)
+            if (same_text(status_string(static_cast<Status>(c)), status_string(static_cast<Status>(d)))) return false;
+    }
+    return true;
+}
+}  // namespace detail
+static_assert(detail::every_status_named(), "a status code without a sentence of its own");
 
 }  // namespace dpc

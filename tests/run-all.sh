@@ -35,6 +35,8 @@ if [ $# -eq 0 ]; then
   tests/static_analysis.sh
   phase "robustness study, short run (out/robustness-quick/)"
   /usr/bin/python3 sim_host/robustness/robustness_study.py build out/robustness-quick --quick
+  phase "campaign on a one-node Slurm cluster: 4 array tasks, merged, equal to one machine's run (out/slurm-campaign/)"
+  sim_host/campaign/slurm/run-local-cluster.sh build out/slurm-campaign --runs 100 --shards 4 --timeout 300
   phase "benchmarks, short run (figures into out/bench/)"
   sim_host/bench/run_bench.sh --quick > /dev/null
   grep -A12 "^## Targets" out/bench/bench.md

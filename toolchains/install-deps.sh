@@ -13,6 +13,7 @@ packages=(
   gcovr                                                # coverage of core/ (tests/coverage.sh)
   clang-14 libclang-rt-14-dev                          # libFuzzer, ASan, UBSan (tests/fuzz/run_fuzz.sh)
   clang-tidy-14 cppcheck                               # static analysis (tests/static_analysis.sh)
+  slurm-wlm munge                                      # a campaign on a one-node Slurm cluster (sim_host/campaign/slurm/)
 )
 
 missing=()

@@ -132,7 +132,11 @@ wait_ready() {  # name, log, check command...
   local pid
   pid=$(pid_of "${name}")
   for _ in $(seq 60); do
-    kill -0 "${pid}" 2>/dev/null || daemon_failed "${name}" "exited while starting" "${log}" "${cluster}/log/${name}.stderr"
+    if ! kill -0 "${pid}" 2>/dev/null; then
+      local status=0
+      wait "${pid}" || status=$?
+      daemon_failed "${name}" "exited with status ${status} while starting" "${log}" "${cluster}/log/${name}.stderr"
+    fi
     "$@" >/dev/null 2>&1 && { say "${name} is up (pid ${pid})"; return 0; }
     sleep 0.5
   done
@@ -163,7 +167,7 @@ ClusterName=dpclocal
 SlurmctldHost=localhost(127.0.0.1)
 SlurmctldPort=${ctld_port}
 SlurmdPort=${slurmd_port}
-CommunicationParameters=NoInAddrAny
+CommunicationParameters=NoCtldInAddrAny,NoInAddrAny
 SlurmUser=$(id -un)
 SlurmdUser=$(id -un)
 AuthType=auth/munge
@@ -211,38 +215,66 @@ node_idle() {
 }
 wait_ready slurmd "${cluster}/log/slurmd.log" node_idle
 
-# the campaign as a job array, one shard per task
-rm -rf "${out}/shards" "${out}/logs" "${out}/merged" "${out}/single"
-mkdir -p "${out}/shards" "${out}/logs"
-job=$(sbatch --parsable --array=0-$((shards - 1)) --chdir="${out}" --output="${out}/logs/shard-%a.out" \
-  "${here}/campaign-array.sbatch" "${exe}" "${out}/shards" "${campaign[@]}" --no-plots) ||
-  fail "sbatch refused the array: see above"
-say "submitted job ${job}: ${shards} tasks of ${runs} runs in all"
-# States a task can end in other than COMPLETED: each is a failure.
+# Submits campaign-array.sbatch as the array ARRAY writing into SHARDS_DIR, the tasks'
+# output into OUT_DIR/logs/NAME-I.out, and sets job.
+submit() {  # name, array, shards_dir, sbatch options...
+  local name=$1 array=$2 dir=$3
+  shift 3
+  job=$(sbatch --parsable --array="${array}" --chdir="${out}" --output="${out}/logs/${name}-%a.out" "$@" \
+    "${here}/campaign-array.sbatch" "${exe}" "${dir}" "${campaign[@]}") ||
+    fail "sbatch refused the array ${array} (${name}): see above"
+  say "submitted job ${job} (${name}): array ${array}"
+}
+# Waits until every task of job has COMPLETED. Any other end state is a failure. A finished
+# task's record leaves slurmctld MinJobAge after its end, so a completion is remembered once seen.
 bad_states="FAILED|CANCELLED|TIMEOUT|NODE_FAIL|OUT_OF_MEMORY|BOOT_FAIL|DEADLINE|PREEMPTED|SPECIAL_EXIT|REVOKED"
-start=${SECONDS} last_line="" last_shown=0
-while :; do
-  states=$(squeue -h -r -t all -j "${job}" -o "%i %T" 2>&1) || fail "squeue could not query job ${job}: ${states}"
-  done_n=$(grep -c " COMPLETED$" <<<"${states}" || true)
-  running_n=$(grep -c -E " (RUNNING|COMPLETING)$" <<<"${states}" || true)
-  if grep -q -E " (${bad_states})$" <<<"${states}"; then
-    grep -E " (${bad_states})$" <<<"${states}" | while read -r task state; do
-      echo "run-local-cluster: task ${task} ended ${state}; its output (${out}/logs/shard-${task#*_}.out):" >&2
-      tail -n 10 "${out}/logs/shard-${task#*_}.out" >&2 2>/dev/null || echo "  (none)" >&2
-    done
-    show_log "${cluster}/log/slurmd.log"
-    fail "the array ${job} did not complete"
-  fi
-  line="job ${job}: ${done_n}/${shards} tasks done, ${running_n} running"
-  if [ "${line}" != "${last_line}" ] || [ $((SECONDS - last_shown)) -ge 10 ]; then
-    say "${line}, $((SECONDS - start)) s in the queue"
-    last_line=${line} last_shown=${SECONDS}
-  fi
-  [ "${done_n}" -eq "${shards}" ] && break
-  [ $((SECONDS - start)) -lt "${timeout_s}" ] ||
-    fail "the array ${job} did not finish in ${timeout_s} s (${done_n}/${shards} tasks done; --timeout raises the limit)"
-  sleep 1
-done
+wait_for() {  # name, task count
+  local name=$1 total=$2 start=${SECONDS} last_line="" last_shown=0 states task state running f line
+  local -a failures
+  local -A completed=()
+  while :; do
+    states=$(squeue -h -r -t all -j "${job}" -o "%i %T" 2>&1) || fail "squeue could not query job ${job}: ${states}"
+    running=0 failures=()
+    while read -r task state; do
+      case "${state}" in
+        COMPLETED) completed[${task}]=1 ;;
+        RUNNING|COMPLETING) running=$((running + 1)) ;;
+      esac
+      [[ "${state}" =~ ^(${bad_states})$ ]] && failures+=("${task} ${state}")
+    done <<<"${states}"
+    if [ ${#failures[@]} -gt 0 ]; then
+      for f in "${failures[@]}"; do
+        read -r task state <<<"${f}"
+        echo "run-local-cluster: task ${task} ended ${state}, $(scontrol show job "${task}" 2>/dev/null | grep -o ' ExitCode=[0-9:]*' | tr -d ' ');" \
+          "the last lines of its output ${out}/logs/${name}-${task#*_}.out:" >&2
+        tail -n 10 "${out}/logs/${name}-${task#*_}.out" >&2 2>/dev/null ||
+          { echo "  (none: the task did not start)" >&2; show_log "${cluster}/log/slurmd.log"; }
+      done
+      fail "${#failures[@]} of the ${total} tasks of job ${job} (${name}) did not complete"
+    fi
+    line="job ${job} (${name}): ${#completed[@]}/${total} tasks done, ${running} running"
+    if [ "${line}" != "${last_line}" ] || [ $((SECONDS - last_shown)) -ge 10 ]; then
+      say "${line}, $((SECONDS - start)) s in the queue"
+      last_line=${line} last_shown=${SECONDS}
+    fi
+    [ "${#completed[@]}" -eq "${total}" ] && return 0
+    [ $((SECONDS - start)) -lt "${timeout_s}" ] ||
+      fail "job ${job} (${name}) did not finish in ${timeout_s} s (${#completed[@]}/${total} tasks done; --timeout raises the limit)"
+    sleep 1
+  done
+}
+
+rm -rf "${out}/shards" "${out}/rerun" "${out}/logs" "${out}/merged" "${out}/single"
+mkdir -p "${out}/shards" "${out}/logs"
+# the campaign as a job array, one shard per task
+submit shard "0-$((shards - 1))" "${out}/shards"
+wait_for shard "${shards}"
+# a failed task as a user reruns it: alone, the shard count given
+last=$((shards - 1))
+submit rerun "${last}" "${out}/rerun" --export=ALL,DPC_CAMPAIGN_SHARDS="${shards}"
+wait_for rerun 1
+cmp "${out}/shards/${last}/runs.csv" "${out}/rerun/${last}/runs.csv" >&2 ||
+  fail "task ${last} rerun alone (DPC_CAMPAIGN_SHARDS=${shards}) wrote another runs.csv than in the array"
 
 shard_dirs=()
 for ((i = 0; i < shards; i++)); do shard_dirs+=("${out}/shards/${i}"); done
@@ -263,7 +295,6 @@ for f in $( (cd "${out}/single" && ls; cd "${out}/merged" && ls) | sort -u); do
   fi
 done
 [ ${#differ[@]} -eq 0 ] ||
-  fail "the merged campaign differs from the single run in ${differ[*]} (${out}/merged against ${out}/single)"
+  fail "the merged campaign differs from the single run: $(printf '%s; ' "${differ[@]}")compare ${out}/merged with ${out}/single"
 failed=0
-echo "run-local-cluster: ${shards} Slurm tasks, ${runs} runs: the merged $(cd "${out}/merged" && ls | tr '\n' ' ')equal the single run's bit for bit"
-cat "${out}/merged/campaign.md"
+echo "run-local-cluster: ${shards} Slurm tasks, ${runs} runs: the merged $(cd "${out}/merged" && ls | tr '\n' ' ')equal the single run's bit for bit (${out}/merged/campaign.md)"

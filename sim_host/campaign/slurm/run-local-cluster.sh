@@ -58,11 +58,11 @@ if [ -n "${study}" ]; then
   [ -r "${study}" ] || die_usage "cannot read the study file ${study}"
   campaign+=(--config "$(cd "$(dirname "${study}")" && pwd)/$(basename "${study}")")
 fi
-for tool in munged mungekey slurmctld slurmd sbatch squeue scontrol sinfo scancel; do
-  command -v "${tool}" >/dev/null || PATH=${PATH}:/usr/sbin command -v "${tool}" >/dev/null ||
+export PATH=${PATH}:/usr/sbin   # the daemons, for a user whose PATH lacks it
+for tool in munged mungekey munge unmunge slurmctld slurmd sbatch squeue scontrol sinfo scancel; do
+  command -v "${tool}" >/dev/null ||
     { echo "run-local-cluster: error: ${tool} not found; install munge and slurm-wlm (toolchains/install-deps.sh)" >&2; exit 1; }
 done
-export PATH=${PATH}:/usr/sbin
 
 cluster=$(mktemp -d "${TMPDIR:-/tmp}/dpc-slurm.XXXXXX")
 mkdir -p "${cluster}"/{munge,etc,state,spool,log}
@@ -124,8 +124,13 @@ start_daemon() {  # name, command...
   "$@" >"${cluster}/log/${name}.stderr" 2>&1 &
   daemons+=("${name} $!")
 }
-pid_of() { local d; for d in "${daemons[@]}"; do [ "${d%% *}" = "$1" ] && echo "${d#* }"; done; }
-# Waits until a check passes, with the daemon still alive, for at most 30 s.
+pid_of() {
+  local d
+  for d in "${daemons[@]}"; do
+    if [ "${d%% *}" = "$1" ]; then echo "${d#* }"; fi
+  done
+}
+# Waits until a quiet check passes, with the daemon still alive, for at most 30 s.
 wait_ready() {  # name, log, check command...
   local name=$1 log=$2
   shift 2
@@ -137,7 +142,7 @@ wait_ready() {  # name, log, check command...
       wait "${pid}" || status=$?
       daemon_failed "${name}" "exited with status ${status} while starting" "${log}" "${cluster}/log/${name}.stderr"
     fi
-    "$@" >/dev/null 2>&1 && { say "${name} is up (pid ${pid})"; return 0; }
+    "$@" && { say "${name} is up (pid ${pid})"; return 0; }
     sleep 0.5
   done
   daemon_failed "${name}" "did not become ready in 30 s ($*)" "${log}" "${cluster}/log/${name}.stderr"
@@ -153,7 +158,7 @@ mungekey --create --keyfile="${cluster}/munge/munge.key" 2>"${cluster}/log/munge
 start_daemon munged munged --foreground --socket="${socket}" --key-file="${cluster}/munge/munge.key" \
   --pid-file="${cluster}/munge/munged.pid" --seed-file="${cluster}/munge/munged.seed" \
   --log-file="${cluster}/log/munged.log"
-wait_ready munged "${cluster}/log/munged.log" bash -c "munge --socket='${socket}' -n | unmunge --socket='${socket}'"
+wait_ready munged "${cluster}/log/munged.log" bash -c "munge --socket='${socket}' -n 2>/dev/null | unmunge --socket='${socket}' >/dev/null 2>&1"
 
 # slurmctld and slurmd on ports of their own, on localhost only
 node=dpcnode
@@ -200,7 +205,7 @@ NodeName=${node} NodeAddr=127.0.0.1 CPUs=${cpus} State=UNKNOWN
 PartitionName=local Nodes=${node} Default=YES MaxTime=INFINITE State=UP
 EOF
 start_daemon slurmctld slurmctld -D -i -f "${SLURM_CONF}"
-wait_ready slurmctld "${cluster}/log/slurmctld.log" bash -c 'scontrol ping | grep -q "is UP"'
+wait_ready slurmctld "${cluster}/log/slurmctld.log" bash -c 'scontrol ping 2>/dev/null | grep -q "is UP"'
 start_daemon slurmd slurmd -D -N "${node}" -f "${SLURM_CONF}"
 node_idle() {
   local state

@@ -4,7 +4,7 @@
 # state and ports in a temporary folder, submits the campaign as a job array of
 # campaign-array.sbatch (one shard per task), merges the shards and checks that the merged
 # files equal a single-machine run of the same campaign bit for bit. Nothing of the system's
-# configuration is read or changed; every daemon started here is stopped at the end.
+# configuration is changed; every daemon started here is stopped at the end.
 set -euo pipefail
 
 usage() {

@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Collects the raw outputs of run_bench.sh into out/bench/bench.json, bench.md and
-scaling.png, and states each performance target against what was measured.
+scaling.png, and states each performance target against what was measured. The exact
+figures and the targets' verdicts also go to out/bench/figures.json, and with --baseline
+they are gated against that file (bench_gate.py): the exit status is 1 on a regression.
 
-    bench_report.py OUT_DIR [--quick]
+    bench_report.py OUT_DIR [--quick] [--baseline FILE | --write-baseline FILE]
 """
 import json
 import math
@@ -10,6 +12,7 @@ import os
 import re
 import sys
 
+import bench_gate
 import matplotlib
 
 matplotlib.use("Agg")
@@ -143,9 +146,55 @@ def verdict(ok):
     return "**met**" if ok else "**missed**"
 
 
+def gated_figures(report, opts):
+    """The exact figures of the run, by name "<board>/<kind>/...": instruction counts of
+    dpc's own step (the naive and dynamic baselines are the targets' business), stack and
+    sizes. Where the scaling table repeats a point (the build's form, named), the worst."""
+    figures = {}
+
+    def put(name, value):
+        figures[name] = max(int(value), figures.get(name, 0))
+
+    for board, b in report["boards"].items():
+        for opt in opts:
+            t = b.get(opt)
+            if not t:
+                continue
+            o = opt.replace("-quick", "")
+            for mode, s in t["modes"].items():
+                for stat in ("median", "max"):
+                    put("%s/count/%s/mode/%s/%s" % (board, o, mode, stat), s[stat])
+            for impl in ("dpc-c-api", "core-order2"):
+                if impl in t["baselines"]:
+                    put("%s/count/%s/harness/%s/median" % (board, o, impl), t["baselines"][impl]["median"])
+            for e in t["scale"]:
+                if e["valid"]:
+                    put("%s/count/%s/scale/%s/r%d/%s/h%d/max" % (board, o, e["mode"], e["r"], e["horizon"], e["h"]),
+                        e["max"])
+            if t["stack"] is not None:
+                put("%s/stack/%s/dpc_step/painted" % (board, o), t["stack"])
+            put("%s/size/sizeof_dpc_t" % board, t["sizeof_dpc_t"])
+            for capacity, v in t["sizeof"].items():
+                for order in ("order4", "order2"):
+                    put("%s/size/controller/capacity%d/%s" % (board, capacity, order), v[order])
+        if b["stack_static"]:
+            put("%s/stack/O2/dpc_step/static" % board, b["stack_static"]["bytes"])
+        for opt in ("O2", "Os"):
+            if b["size_" + opt]:
+                for section in ("text", "data", "bss"):
+                    put("%s/size/libdpc.a/%s/%s" % (board, opt, section), b["size_" + opt][section])
+    return figures
+
+
+def option(argv, flag):
+    return argv[argv.index(flag) + 1] if flag in argv else None
+
+
 def main(argv):
     out = argv[1]
     quick = "--quick" in argv
+    baseline_path = option(argv, "--baseline")
+    write_baseline_path = option(argv, "--write-baseline")
     raw = os.path.join(out, "raw")
     report = {"quick": quick, "targets": {}, "host": {}, "boards": {}}
 
@@ -351,10 +400,12 @@ def main(argv):
     # Targets.
     md.append("## Targets\n")
     rows = []
+    stretch = {}  # a target of its own for the gate, shown within its row
     if m7:
         prop = m7["modes"]["proposed"]["median"]
         rows.append(("M7 -O2 proposed h=30 r=2 <= 2000 instructions (stretch 1500)", "%d" % prop,
                      verdict(prop <= 2000) + (" (stretch met)" if prop <= 1500 else " (stretch missed)")))
+        stretch["M7 -O2 proposed h=30 r=2 <= 1500 instructions (stretch)"] = prop <= 1500
         fit = report.get("scaling_fits_m7", {}).get("2")
         if fit:
             rows.append(("growth <= 45 instructions per extra delay step (M7)", "%.2f" % fit["slope"], verdict(fit["slope"] <= 45)))
@@ -394,13 +445,31 @@ def main(argv):
     for r in rows:
         md.append("| %s | %s | %s |" % r)
     report["targets"] = [{"target": r[0], "measured": r[1], "verdict": r[2]} for r in rows]
+    met = {r[0]: r[2].startswith(verdict(True)) for r in rows}
+    met.update(stretch)
+    run = {"run": "quick" if quick else "full", "figures": gated_figures(report, [main_opt] if quick else ["O2", "Os"]),
+           "targets": {k: "met" if v else "missed" for k, v in met.items()}}
+    figures_path = os.path.join(out, "figures.json")
+    with open(figures_path, "w") as f:
+        json.dump(run, f, indent=1, sort_keys=True)
+
+    passed = True
+    if baseline_path:
+        md.append("\n## Baseline gate\n")
+        gate, passed = bench_gate.report_lines(baseline_path, bench_gate.load(baseline_path), run)
+        md += gate
 
     with open(os.path.join(out, "bench.json"), "w") as f:
         json.dump(report, f, indent=2, default=lambda o: None if isinstance(o, float) and math.isnan(o) else o)
     with open(os.path.join(out, "bench.md"), "w") as f:
         f.write("\n".join(md) + "\n")
     print("\n".join(md))
-    return 0
+    if write_baseline_path:
+        return bench_gate.main(["bench_gate.py", "write", write_baseline_path, figures_path])
+    if not passed:
+        sys.stderr.write("bench gate FAILED against %s: see '## Baseline gate' in %s\n" % (
+            baseline_path, os.path.join(out, "bench.md")))
+    return 0 if passed else 1
 
 
 if __name__ == "__main__":

@@ -3,16 +3,36 @@
 # horizon forms side by side) and the
 # emulated Cortex-M7 and Cortex-M4 (exact instructions per dpc_step at -O2 and -Os, the
 # baselines, scaling in h and r, stack, sizes). Writes out/bench/: bench.json, bench.md,
-# scaling.png and the raw outputs. Figures, not tests.
+# scaling.png, figures.json and the raw outputs.
 #
-#   sim_host/bench/run_bench.sh           the full suite (8 to 10 minutes on 2 cores)
-#   sim_host/bench/run_bench.sh --quick   short runs (CI): 200 scenario steps per mode
+# The short run is also CI's gate: it measures every figure of sim_host/bench/baseline.json
+# (exact QEMU counts on both boards, stack, sizes; see bench_gate.py for the rules) and
+# exits 1 when one regresses or a target met in the baseline is missed.
+#
+#   sim_host/bench/run_bench.sh           the full suite (8 to 10 minutes on 2 cores), no gate
+#   sim_host/bench/run_bench.sh --quick   short runs (CI): 200 scenario steps per mode, gated
+#   sim_host/bench/run_bench.sh --quick --write-baseline
+#                                         the short run's figures become the baseline; commit
+#                                         baseline.json on its own, saying why they moved
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 quick=0
-[ "${1:-}" = "--quick" ] && quick=1
+write_baseline=0
+for arg in "$@"; do
+  case "$arg" in
+    --quick) quick=1 ;;
+    --write-baseline) write_baseline=1 ;;
+    *) echo "run_bench.sh: unknown option '$arg' (--quick, --write-baseline)" >&2; exit 2 ;;
+  esac
+done
+if [ $write_baseline = 1 ] && [ $quick = 0 ]; then
+  echo "run_bench.sh: --write-baseline needs --quick (the baseline holds the short run's figures)" >&2
+  exit 2
+fi
+baseline=sim_host/bench/baseline.json
 out=out/bench
 mkdir -p "$out/raw"
+rm -f "$out/bench.md" "$out/bench.json" "$out/figures.json"  # a failed run leaves no stale verdict
 jobs=$(nproc 2>/dev/null || echo 2)
 
 echo "== building host, cortex-m7, cortex-m4"
@@ -74,4 +94,10 @@ for board in m7 m4; do
 done
 
 echo "== report"
-/usr/bin/python3 sim_host/bench/bench_report.py "$out" $([ $quick = 1 ] && echo --quick)
+gate=()
+if [ $write_baseline = 1 ]; then
+  gate=(--write-baseline "$baseline")
+elif [ $quick = 1 ]; then
+  gate=(--baseline "$baseline")
+fi
+/usr/bin/python3 sim_host/bench/bench_report.py "$out" $([ $quick = 1 ] && echo --quick) "${gate[@]}"

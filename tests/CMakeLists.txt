@@ -89,3 +89,7 @@ add_test(NAME design COMMAND dpc_design_tests)
 
 # The dpc_design command: its outputs and its exit statuses.
 include(${CMAKE_CURRENT_SOURCE_DIR}/design_cli/design_cli_tests.cmake)
+
+# The benchmark gate's comparison rules on fabricated figures (no QEMU, a second).
+add_test(NAME bench_gate
+         COMMAND "${DPC_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/bench_gate/test_bench_gate.py" "${PROJECT_SOURCE_DIR}")

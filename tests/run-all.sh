@@ -3,7 +3,8 @@
 # reference, the same under ASan/UBSan, and the Cortex-M7 and Cortex-M4 cross builds with
 # their emulated tests under QEMU; then the README's walkthrough, coverage of core/, 60 s
 # of fuzzing, the static analysis, and short runs of the robustness study and the
-# benchmark suite, so that none of them can rot.
+# benchmark suite, so that none of them can rot; the benchmarks' exact figures must also
+# hold against their committed baseline (sim_host/bench/baseline.json).
 # Usage: tests/run-all.sh [preset ...]  (default: all four presets and everything after them)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -35,8 +36,10 @@ if [ $# -eq 0 ]; then
   tests/static_analysis.sh
   phase "robustness study, short run (out/robustness-quick/)"
   /usr/bin/python3 sim_host/robustness/robustness_study.py build out/robustness-quick --quick
-  phase "benchmarks, short run (figures into out/bench/)"
-  sim_host/bench/run_bench.sh --quick > /dev/null
-  grep -A12 "^## Targets" out/bench/bench.md
+  phase "benchmarks, short run, gated against sim_host/bench/baseline.json (figures into out/bench/)"
+  bench_status=0
+  sim_host/bench/run_bench.sh --quick > /dev/null || bench_status=$?
+  [ -f out/bench/bench.md ] && sed -n '/^## Targets/,$p' out/bench/bench.md
+  [ "${bench_status}" = 0 ] || { echo "benchmark stage failed (exit ${bench_status})" >&2; exit "${bench_status}"; }
 fi
 phase "all test presets passed: ${presets[*]}"

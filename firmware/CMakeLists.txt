@@ -231,4 +231,7 @@ target_compile_options(dpc_Os PRIVATE -Os)
 add_library(dpc_stack_usage OBJECT ${PROJECT_SOURCE_DIR}/core/src/dpc.cpp)
 target_link_libraries(dpc_stack_usage PRIVATE dpc::core)
 target_compile_options(dpc_stack_usage PRIVATE -fstack-usage -fcallgraph-info=su)
+# Never through ccache: on a cache hit it restores the object and the .su but not the .ci
+# call graph, so the static stack figure would come from an older source.
+set_target_properties(dpc_stack_usage PROPERTIES CXX_COMPILER_LAUNCHER "")
 mps2_add_qemu_test(bench_quick bench_quick REGEX "selfcheck ok.*mode proposed steps 200 accepted 200.*bench done" TIMEOUT 300)

@@ -128,9 +128,35 @@ Ctl *mutable_controller(dpc_t *self, const Lookup &found) {
     return found.controller != nullptr ? &storage_of(self)->controller : nullptr;
 }
 
+/// The helicopter's fields, which dpc_heli_params_t and dpc::HeliParams<float> name alike:
+/// the one list of them, for both directions.
+template <typename From, typename To>
+void copy_heli_fields(const From &f, To &t) {
+    t.Ixx = f.Ixx, t.Iyy = f.Iyy, t.Izz = f.Izz, t.Ixz = f.Ixz, t.K_beta = f.K_beta, t.I_beta = f.I_beta;
+    t.gamma_beta = f.gamma_beta, t.S_beta = f.S_beta, t.h_R = f.h_R, t.l_T = f.l_T, t.n_blades = f.n_blades;
+    t.mass = f.mass, t.gravity = f.gravity, t.C_mr = f.C_mr;
+}
+static_assert(sizeof(dpc_heli_params_t) == sizeof(dpc::HeliParams<float>), "a helicopter field missing from one of the structs");
+
 dpc::HeliParams<float> heli_from(const dpc_heli_params_t &h) {
-    return dpc::HeliParams<float>{h.Ixx, h.Iyy,  h.Izz,      h.Ixz,  h.K_beta,  h.I_beta,  h.gamma_beta,
-                                  h.S_beta, h.h_R, h.l_T, h.n_blades, h.mass, h.gravity, h.C_mr};
+    dpc::HeliParams<float> p{};
+    copy_heli_fields(h, p);
+    return p;
+}
+
+/// What a call that finds no controller or state writes to its command: zeros, not the safe
+/// command, which needs a configuration.
+void clear_command(float u_out[3]) {
+    if (u_out != nullptr) store_row_major(D::VecU::Zero(), u_out);
+}
+
+/// Why a split-API state cannot be used (checked in this order: NULL, misaligned, never
+/// reset), or DPC_OK.
+dpc_status_t check_state(const dpc_state_t *state) {
+    if (state == nullptr) return DPC_ERR_NULL_POINTER;
+    if (misaligned(state)) return DPC_ERR_MISALIGNED;
+    if (storage_of(state)->magic != kStateMagic) return DPC_ERR_NOT_INITIALIZED;
+    return DPC_OK;
 }
 
 }  // namespace
@@ -145,9 +171,8 @@ const char *dpc_mode_str(dpc_mode_t mode) { return dpc::mode_name(static_cast<dp
 
 void dpc_heli_params_paper(dpc_heli_params_t *params) {
     if (params == nullptr) return;
-    const dpc::HeliParams<float> p = dpc::paper_heli_params<float>();
-    *params = dpc_heli_params_t{p.Ixx, p.Iyy,  p.Izz,      p.Ixz,  p.K_beta,  p.I_beta,  p.gamma_beta,
-                                p.S_beta, p.h_R, p.l_T, p.n_blades, p.mass, p.gravity, p.C_mr};
+    *params = dpc_heli_params_t{};
+    copy_heli_fields(dpc::paper_heli_params<float>(), *params);
 }
 
 dpc_status_t dpc_heli_model(const dpc_heli_params_t *params, float T, int zoh, float A[36], float B[18],
@@ -224,7 +249,7 @@ dpc_status_t dpc_step(dpc_t *self, const float x[6], const float x_ref[6], const
     const Lookup found = look_up(self);
     Ctl *ctl = mutable_controller(self, found);
     if (ctl == nullptr) {
-        if (u_out != nullptr) u_out[0] = u_out[1] = u_out[2] = 0.0f;
+        clear_command(u_out);
         return found.why;
     }
     return checked_step(ctl->constants(), x, x_ref, u_ff, u_out, [ctl](const auto &xm, const auto &rm, const D::VecU *ff, D::VecU &u) {
@@ -236,7 +261,7 @@ dpc_status_t dpc_step_dropout(dpc_t *self, const float x_ref[6], const float u_f
     const Lookup found = look_up(self);
     Ctl *ctl = mutable_controller(self, found);
     if (ctl == nullptr) {
-        if (u_out != nullptr) u_out[0] = u_out[1] = u_out[2] = 0.0f;
+        clear_command(u_out);
         return found.why;
     }
     if (u_out == nullptr) return DPC_ERR_NULL_POINTER;
@@ -300,12 +325,9 @@ dpc_status_t dpc_state_reset(dpc_state_t *state, const dpc_constants_t *constant
 dpc_status_t dpc_state_step(const dpc_constants_t *constants, dpc_state_t *state, const float x[6],
                             const float x_ref[6], const float u_ff[3], float u_out[3]) {
     const ConstantsLookup found = look_up(constants);
-    dpc_status_t why = found.why;
-    if (why == DPC_OK && state == nullptr) why = DPC_ERR_NULL_POINTER;
-    if (why == DPC_OK && misaligned(state)) why = DPC_ERR_MISALIGNED;
-    if (why == DPC_OK && storage_of(state)->magic != kStateMagic) why = DPC_ERR_NOT_INITIALIZED;
+    const dpc_status_t why = found.why != DPC_OK ? found.why : check_state(state);
     if (why != DPC_OK) {
-        if (u_out != nullptr) u_out[0] = u_out[1] = u_out[2] = 0.0f;
+        clear_command(u_out);
         return why;
     }
     Ctl::State &s = storage_of(state)->state;
@@ -317,10 +339,7 @@ dpc_status_t dpc_state_step(const dpc_constants_t *constants, dpc_state_t *state
 
 dpc_status_t dpc_state_telemetry(const dpc_state_t *state, dpc_telemetry_t *out) {
     if (out == nullptr) return DPC_ERR_NULL_POINTER;
-    dpc_status_t why = DPC_OK;
-    if (state == nullptr) why = DPC_ERR_NULL_POINTER;
-    else if (misaligned(state)) why = DPC_ERR_MISALIGNED;
-    else if (storage_of(state)->magic != kStateMagic) why = DPC_ERR_NOT_INITIALIZED;
+    const dpc_status_t why = check_state(state);
     if (why != DPC_OK) {
         *out = dpc_telemetry_t{};
         return why;

@@ -5,6 +5,7 @@
 
 #include "dpc/config_check.hpp"
 #include "dpc/disturbance_predictor.hpp"
+#include "dpc/horizon_powers.hpp"
 #include "spectral_radius.hpp"
 
 namespace dpc::design {
@@ -125,17 +126,14 @@ void predictor_stage(const Design &d, const Columns &c, ControllerRows &r) {
 /// (3c) K xp, xp = A^h x + sum_i A^i B w(k-1-i), w = v (+ Dhat in proposed; dob-hold adds
 /// its held estimate over the horizon).
 void horizon_stage(const Design &d, const Columns &c, ControllerRows &r) {
-    MatXU A_i_B = d.B, horizon_sum = MatXU::Zero();
-    MatXX A_h = MatXX::Identity();
+    MatXU horizon_sum = MatXU::Zero();
     Rows xp = Rows::Zero(6, c.count);
-    for (int i = 0; i < d.delay_steps; ++i) {
+    walk_input_powers(d.A, d.B, d.delay_steps, [&](int i, const MatXU &A_i_B) {
         xp += A_i_B * c.input(i + 1);
         if (d.mode == Mode::Proposed) xp += A_i_B * c.past_disturbance(i + 1);
         horizon_sum += A_i_B;
-        A_i_B = (d.A * A_i_B).eval();
-        A_h = (d.A * A_h).eval();
-    }
-    xp += A_h * r.x;
+    });
+    xp += state_power(d.A, d.delay_steps) * r.x;
     if (d.mode == Mode::DobHold) xp += horizon_sum * r.dhat;
     r.Kxp = d.K * xp;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dpc/disturbance_predictor.hpp"
+#include "dpc/horizon_powers.hpp"
 
 namespace dpc::design {
 
@@ -39,15 +40,9 @@ std::string InputLoopResponse::build(const Design &design, const TruePlant &plan
     design_ = design;
     plant_ = plant;
     A_i_B_.clear();
-    MatXU A_i_B = design.B;
-    A_h_.setIdentity();
-    horizon_sum_.setZero();
-    for (int i = 0; i < design.delay_steps; ++i) {
-        A_i_B_.push_back(A_i_B);
-        horizon_sum_ += A_i_B;
-        A_i_B = (design.A * A_i_B).eval();
-        A_h_ = (design.A * A_h_).eval();
-    }
+    walk_input_powers(design.A, design.B, design.delay_steps, [this](int, const MatXU &A_i_B) { A_i_B_.push_back(A_i_B); });
+    horizon_sum_ = horizon_input_sum(design.A, design.B, design.delay_steps);
+    A_h_ = state_power(design.A, design.delay_steps);
     const int terms = design.predictor_order + 1;
     DisturbancePredictor<double, 3, kMaxOrder> predictor;
     predictor.configure(design.sample_period_s, design.delay_steps, design.predictor_order, design.omega0_rad_s);

@@ -15,6 +15,7 @@
 #include "dpc/delay_predictor.hpp"
 #include "dpc/disturbance_predictor.hpp"
 #include "dpc/finite.hpp"
+#include "dpc/horizon_powers.hpp"
 #include "dpc/schur.hpp"
 #include "dpc/status.hpp"
 
@@ -38,21 +39,17 @@ Status delay_steps_from_seconds(Scalar delay_s, Scalar sample_period_s, int &del
     return Status::Ok;
 }
 
-/// Are A^h, every A^i B (i < h) and their sum all finite? Walks the powers without
-/// storing them, in the order DelayPredictor::configure forms them.
+/// Are A^h, every A^i B (i < h) and their sum all finite? (Formed as the horizon forms them.)
 template <typename Scalar, int NX, int NU>
 bool horizon_powers_finite(const Eigen::Matrix<Scalar, NX, NX> &A, const Eigen::Matrix<Scalar, NX, NU> &B,
                            int delay_steps) {
-    Eigen::Matrix<Scalar, NX, NU> A_i_B = B, sum = Eigen::Matrix<Scalar, NX, NU>::Zero();
-    Eigen::Matrix<Scalar, NX, NX> A_i = Eigen::Matrix<Scalar, NX, NX>::Identity();
+    Eigen::Matrix<Scalar, NX, NU> sum = Eigen::Matrix<Scalar, NX, NU>::Zero();
     bool finite = true;
-    for (int i = 0; i < delay_steps; ++i) {
-        finite &= all_finite(A_i_B);
+    walk_input_powers(A, B, delay_steps, [&](int, const Eigen::Matrix<Scalar, NX, NU> &A_i_B) {
+        finite = finite && all_finite(A_i_B);
         sum += A_i_B;
-        A_i_B = (A * A_i_B).eval();
-        A_i = (A * A_i).eval();
-    }
-    return finite && all_finite(A_i) && all_finite(sum);
+    });
+    return finite && all_finite(state_power(A, delay_steps)) && all_finite(sum);
 }
 
 template <typename Scalar, int NU>
@@ -75,7 +72,8 @@ Status check_params(const ControllerParams<Scalar, NX, NU> &p) {
     if (!is_valid_mode(static_cast<int>(p.mode))) return Status::BadMode;
     if (p.predictor_order < 0 || p.predictor_order > MaxOrder) return Status::OrderOutOfRange;
     // The Taylor remainder needs r <= h - 2 (eq. (15)); only the proposed mode predicts.
-    if (p.mode == Mode::Proposed && p.predictor_order > p.delay_steps - 2) return Status::OrderOutOfRange;
+    if (mode_traits(p.mode).predicts_disturbance && p.predictor_order > p.delay_steps - 2)
+        return Status::OrderOutOfRange;
     const Scalar w0 = p.omega0_rad_s;
     if (!std::isfinite(w0) || !(w0 > 0) || !(w0 * T < Scalar(2))) return Status::BadOmega0;
     const Scalar pole = p.filter_pole;  // the filter's own pole: stable and not an integrator
@@ -95,7 +93,7 @@ Status check_params(const ControllerParams<Scalar, NX, NU> &p) {
     if (!all_finite(L_A_minus_I) || !all_finite(L_B) || !all_finite(predictor.gains_times_T()) ||
         !all_finite(predictor.horizon_coefficients()))
         return Status::PrecomputeOverflow;
-    if (kConstantTimeHorizon && p.mode != Mode::None &&
+    if (kConstantTimeHorizon && mode_traits(p.mode).predicts_state &&
         !(static_cast<double>(horizon_amplification<Scalar, NX>(p.A, p.delay_steps)) <= kMaxHorizonAmplification))
         return Status::HorizonAmplification;
     return Status::Ok;

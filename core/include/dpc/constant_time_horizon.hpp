@@ -31,8 +31,11 @@
 // A^h B, and A and B come from the caller.
 #pragma once
 
+#include <limits>
+
 #include "dpc/compiler.hpp"
 #include "dpc/dims.hpp"
+#include "dpc/horizon_powers.hpp"
 #include "dpc/ring_buffer.hpp"
 #include "dpc/small_linalg.hpp"
 
@@ -47,15 +50,14 @@ constexpr double kMaxHorizonAmplification = 1000.0;
 /// of h steps. Init-time, O(h NX^3).
 template <typename Scalar, int NX>
 Scalar horizon_amplification(const Eigen::Matrix<Scalar, NX, NX> &A, int delay_steps) {
-    Eigen::Matrix<Scalar, NX, NX> A_p = Eigen::Matrix<Scalar, NX, NX>::Identity();
     Scalar worst = Scalar(1);
-    for (int p = 1; p <= delay_steps; ++p) {
-        A_p = (A * A_p).eval();
+    bool overflowed = false;  // a NaN norm: no bound
+    walk_state_powers(A, delay_steps, [&](int, const Eigen::Matrix<Scalar, NX, NX> &A_p) {
         const Scalar norm = A_p.cwiseAbs().rowwise().sum().maxCoeff();
         worst = norm > worst ? norm : worst;
-        if (!(norm == norm)) return norm;  // NaN: overflowed, no bound
-    }
-    return worst;
+        overflowed = overflowed || !(norm == norm);
+    });
+    return overflowed ? std::numeric_limits<Scalar>::quiet_NaN() : worst;
 }
 
 template <typename Scalar, int NX, int NU, int Capacity>
@@ -80,15 +82,9 @@ public:
     /// A^h and the held-input sum are formed exactly as by DirectHorizon (the same bits).
     void configure(const MatXX &A, const MatXU &B, int delay_steps) {
         h_ = delay_steps;
-        MatXU A_i_B = B;
-        horizon_input_sum_.setZero();
-        for (int i = 0; i < h_; ++i) {
-            horizon_input_sum_ += A_i_B;
-            A_i_B = (A * A_i_B).eval();
-        }
-        A_h_B_ = A_i_B;
-        A_h_.setIdentity();
-        for (int i = 0; i < h_; ++i) A_h_ = (A * A_h_).eval();
+        horizon_input_sum_ = dpc::horizon_input_sum(A, B, h_);
+        A_h_B_ = walk_input_powers(A, B, h_, [](int, const MatXU &) {});
+        A_h_ = state_power(A, h_);
     }
 
     /// The history w(j) = 0 for j < 0 (what reset fills in): S = 0, a complete block.

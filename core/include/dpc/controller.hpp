@@ -69,6 +69,7 @@ public:
     struct Constants {
         bool initialized = false;
         Mode mode = Mode::Proposed;
+        ModeTraits traits = mode_traits(Mode::Proposed);  ///< what the mode's step does, read by the real-time path
         int h = 0;
         MatUX K;
         typename D::MatXX A;  ///< the model, for bridging a dropout and advancing the horizon sum
@@ -150,6 +151,7 @@ public:
         Constants &c = constants_;
         c.initialized = true;
         c.mode = p.mode;
+        c.traits = mode_traits(p.mode);
         c.h = p.delay_steps;
         c.K = p.K;
         c.A = p.A;
@@ -248,132 +250,170 @@ public:
     }
 
 private:
+    /// The values one step forms (MODEL.md 3a-3e), written to the State only by the commit,
+    /// once every one of them is finite.
+    struct StepValues {
+        VecX xp;                                 ///< (3c) xp(k), the prediction of x(k+h)
+        VecU dhat;                               ///< (3a) dhat(k)
+        typename Observer::State observer_next;  ///< (3a) the observer's state for k+1
+        VecU Dhat;                               ///< (3b) the disturbance the mode uses
+        VecX chi;                                ///< (3d) the state the feedback acts on
+        VecU u;                                  ///< (3e) the applied command, trim included
+        VecU net_input;                          ///< u(k) + M_d
+        VecU horizon_input;                      ///< w(k) = u(k) + M_d (+ Dhat(k) where predicted)
+        Scalar probe = Scalar(0);                ///< NaN once any result is not finite
+    };
+
     /// The step of MODEL.md section 3 on the state x (measured, or bridged by step_dropout),
-    /// with finite inputs.
+    /// with finite inputs: the stages in order, then the commit if every result is finite.
     template <typename StateVec, typename RefVec>
-    DPC_ALWAYS_INLINE static Status advance(const Constants &constants_, State &state_,
-                                            const Eigen::MatrixBase<StateVec> &x, const Eigen::MatrixBase<RefVec> &x_ref,
-                                     const VecU *u_ff, VecU &u_out, bool bridged) {
-        const Constants &c = constants_;
+    DPC_ALWAYS_INLINE static Status advance(const Constants &c, State &state_, const Eigen::MatrixBase<StateVec> &x,
+                                            const Eigen::MatrixBase<RefVec> &x_ref, const VecU *u_ff, VecU &u_out,
+                                            bool bridged) {
         const State &s = state_;
-        const int h = c.h;
-
-        // (3c) xp(k) = A^h x(k) + sum A^i B w(k-1-i), first: the horizon loop then has no
-        // other values live across it (less register spilling, a smaller stack). dob-hold
-        // adds its held estimate below. Mode None predicts nothing (its xp is reported as 0).
-        VecX xp;
-        if (c.mode == Mode::None)
-            xp.setZero();
-        else
-            c.horizon.predict(x, s.horizon_input, s.horizon[s.horizon_current], xp);
-
-        // (3a) disturbance observer, fed with the input acting now: u(k-h) + M_d.
-        VecU dhat;
-        typename Observer::State observer_next;
-        const VecU &input_acting = s.net_input.newest(h - 1);
-        c.observer.update(s.observer, x, input_acting, dhat, observer_next);
-
-        // (3b) the disturbance the mode lets into the prediction and the control law.
-        // The predictor's next state goes straight into its spare buffer: a rejected step
-        // leaves the current one untouched, and a commit only flips the index.
-        VecU Dhat;
-        Scalar probe = Scalar(0);  // NaN once any result below is not finite
+        StepValues v;
+        predict_state(c, s, x, v);
+        const VecU &input_acting = s.net_input.newest(c.h - 1);  // u(k-h) + M_d
+        c.observer.update(s.observer, x, input_acting, v.dhat, v.observer_next);  // (3a)
         const unsigned predictor_next = 1u - s.predictor_current;
-        if (c.mode == Mode::Proposed) {
-            typename Predictor::State &next = state_.predictor[predictor_next];
-            c.predictor.update(s.predictor[s.predictor_current], dhat, Dhat, next);
-            probe += nonfinite_probe(next);
-        } else if (c.mode == Mode::DobHold) {
-            Dhat = dhat;
-        } else {
-            Dhat.setZero();
-        }
-
-        if (c.mode == Mode::DobHold) {  // section 4: dhat(k) held over the whole horizon
-            Scalar held[NX];
-            mat_vec(c.horizon.horizon_input_sum(), dhat, held);
-            DPC_UNROLL
-            for (int r = 0; r < NX; ++r) xp(r) += held[r];
-        }
-
-        // (3d) chi(k), the state the feedback acts on.
-        VecX chi;
-        correct_prediction(c, state_, x, xp, chi);
-
-        // (3e) control law, then saturation; the applied u is what every history records.
-        Scalar feedback[NU];
-        mat_vec(c.K, chi - x_ref, feedback);  // the difference is formed term by term, not stored
-        VecU u, net_input, horizon_input;
-        DPC_UNROLL
-        for (int i = 0; i < NU; ++i) {
-            Scalar v = (-feedback[i] - Dhat(i)) - c.trim(i);
-            if (u_ff != nullptr) v += (*u_ff)(i);
-            probe += Scalar(0) * v;  // an overflow must not hide behind the saturation
-            v = v < c.u_min(i) ? c.u_min(i) : v;
-            v = v > c.u_max(i) ? c.u_max(i) : v;
-            u(i) = v;
-            net_input(i) = v + c.trim(i);
-            horizon_input(i) = c.mode == Mode::Proposed ? net_input(i) + Dhat(i) : net_input(i);
-        }
-        probe += nonfinite_probe(xp) + nonfinite_probe(chi) + nonfinite_probe(horizon_input) +
-                 nonfinite_probe(observer_next.z);
-        // The horizon sum of the next step, from the history as this step read it and the
-        // new input, written straight into the spare buffer like the predictor's. One probe
-        // of P + R covers both: a sum with an Inf or NaN term is not finite.
+        predict_disturbance(c, state_, predictor_next, v);
+        add_held_estimate(c, v);
+        correct_prediction(c, state_, x, v.xp, v.chi);
+        apply_law(c, x_ref, u_ff, v);
+        probe_results(v);
         const unsigned horizon_next = 1u - s.horizon_current;
-        if constexpr (Horizon::has_state) {
-            if (c.mode != Mode::None) {
-                typename Horizon::State &next = state_.horizon[horizon_next];
-                c.horizon.advance(c.A, c.B, s.horizon[s.horizon_current], s.horizon_input, horizon_input, next);
-                probe += nonfinite_probe(next.block[0] + next.block[1]);
-            }
-        }
-        if (!(probe == Scalar(0))) return reject(constants_, Status::StepOverflow, u_out);
-
-        // (3f) commit.
-        State &w = state_;
-        w.state_used = x;
-        w.input_acting = input_acting;  // read before the push below moves the history
-        w.dropouts = bridged ? s.dropouts + 1u : 0u;
-        w.observer = observer_next;
-        if (c.mode == Mode::Proposed) w.predictor_current = predictor_next;
-        w.net_input.push(net_input);
-        w.horizon_input.push(horizon_input);
-        w.predictions.push(xp);
-        if constexpr (Horizon::has_state) {
-            if (c.mode != Mode::None) w.horizon_current = horizon_next;
-        }
-        if (uses_filter(c)) w.filter_current = 1u - w.filter_current;
-        Recorded &t = w.last;
-        t.dhat = dhat;
-        t.dpred = Dhat;
-        t.chi = chi;
-        t.u = u;
-        t.steps += t.steps != UINT32_MAX ? 1u : 0u;
-        u_out = u;
+        advance_horizon_sum(c, state_, horizon_next, v);
+        if (!(v.probe == Scalar(0))) return reject(c, Status::StepOverflow, u_out);
+        commit(c, state_, x, input_acting, bridged, predictor_next, horizon_next, v);
+        u_out = v.u;
         return Status::Ok;
     }
 
-    /// Whether the robustness filter runs: a configuration, not data.
-    static bool uses_filter(const Constants &c) {
-        return uses_prediction_correction(c.mode) && c.filter_pole > Scalar(0);
+    /// (3c) xp(k) = A^h x(k) + sum A^i B w(k-1-i), first of the stages: the horizon loop then
+    /// has no other values live across it (less register spilling, a smaller stack). Mode
+    /// None predicts nothing (its xp is reported as 0).
+    template <typename StateVec>
+    DPC_ALWAYS_INLINE static void predict_state(const Constants &c, const State &s,
+                                                const Eigen::MatrixBase<StateVec> &x, StepValues &v) {
+        if (!c.traits.predicts_state)
+            v.xp.setZero();
+        else
+            c.horizon.predict(x, s.horizon_input, s.horizon[s.horizon_current], v.xp);
     }
+
+    /// (3b) the disturbance the mode lets into the prediction and the control law. The
+    /// predictor's next state goes straight into its spare buffer: a rejected step leaves the
+    /// current one untouched, and the commit only flips the index.
+    DPC_ALWAYS_INLINE static void predict_disturbance(const Constants &c, State &state_, unsigned predictor_next,
+                                                      StepValues &v) {
+        const State &s = state_;
+        if (c.traits.predicts_disturbance) {
+            typename Predictor::State &next = state_.predictor[predictor_next];
+            c.predictor.update(s.predictor[s.predictor_current], v.dhat, v.Dhat, next);
+            v.probe += nonfinite_probe(next);
+        } else if (c.traits.holds_estimate) {
+            v.Dhat = v.dhat;
+        } else {
+            v.Dhat.setZero();
+        }
+    }
+
+    /// dob-hold (section 4): dhat(k) held over the whole horizon adds (sum_{i<h} A^i B) dhat(k)
+    /// to the prediction.
+    DPC_ALWAYS_INLINE static void add_held_estimate(const Constants &c, StepValues &v) {
+        if (!c.traits.holds_estimate) return;
+        Scalar held[NX];
+        mat_vec(c.horizon.horizon_input_sum(), v.dhat, held);
+        DPC_UNROLL
+        for (int r = 0; r < NX; ++r) v.xp(r) += held[r];
+    }
+
+    /// (3e) u(k) = -K (chi(k) - x_d(k+h)) - Dhat(k) - M_d [+ u_ff], then saturation; the
+    /// applied u is what every history records.
+    template <typename RefVec>
+    DPC_ALWAYS_INLINE static void apply_law(const Constants &c, const Eigen::MatrixBase<RefVec> &x_ref,
+                                            const VecU *u_ff, StepValues &v) {
+        Scalar feedback[NU];
+        mat_vec(c.K, v.chi - x_ref, feedback);  // the difference is formed term by term, not stored
+        DPC_UNROLL
+        for (int i = 0; i < NU; ++i) {
+            Scalar command = (-feedback[i] - v.Dhat(i)) - c.trim(i);
+            if (u_ff != nullptr) command += (*u_ff)(i);
+            v.probe += Scalar(0) * command;  // an overflow must not hide behind the saturation
+            command = command < c.u_min(i) ? c.u_min(i) : command;
+            command = command > c.u_max(i) ? c.u_max(i) : command;
+            v.u(i) = command;
+            v.net_input(i) = command + c.trim(i);
+            v.horizon_input(i) = c.traits.predicts_disturbance ? v.net_input(i) + v.Dhat(i) : v.net_input(i);
+        }
+    }
+
+    /// Every value the commit stores, probed for a NaN or Inf.
+    DPC_ALWAYS_INLINE static void probe_results(StepValues &v) {
+        v.probe += nonfinite_probe(v.xp) + nonfinite_probe(v.chi) + nonfinite_probe(v.horizon_input) +
+                   nonfinite_probe(v.observer_next.z);
+    }
+
+    /// (3c) the horizon sum of the next step, from the history as this step read it and the
+    /// new input, written straight into the spare buffer like the predictor's. One probe of
+    /// P + R covers both: a sum with an Inf or NaN term is not finite.
+    DPC_ALWAYS_INLINE static void advance_horizon_sum([[maybe_unused]] const Constants &c,
+                                                      [[maybe_unused]] State &state_,
+                                                      [[maybe_unused]] unsigned horizon_next,
+                                                      [[maybe_unused]] StepValues &v) {
+        if constexpr (Horizon::has_state) {
+            if (c.traits.predicts_state) {
+                const State &s = state_;
+                typename Horizon::State &next = state_.horizon[horizon_next];
+                c.horizon.advance(c.A, c.B, s.horizon[s.horizon_current], s.horizon_input, v.horizon_input, next);
+                v.probe += nonfinite_probe(next.block[0] + next.block[1]);
+            }
+        }
+    }
+
+    /// (3f) the step's values become the State: flip the spare buffers, push the histories.
+    template <typename StateVec>
+    DPC_ALWAYS_INLINE static void commit(const Constants &c, State &w, const Eigen::MatrixBase<StateVec> &x,
+                                         const VecU &input_acting, bool bridged, unsigned predictor_next,
+                                         unsigned horizon_next, const StepValues &v) {
+        w.state_used = x;
+        w.input_acting = input_acting;  // read before the push below moves the history
+        w.dropouts = bridged ? w.dropouts + 1u : 0u;
+        w.observer = v.observer_next;
+        if (c.traits.predicts_disturbance) w.predictor_current = predictor_next;
+        w.net_input.push(v.net_input);
+        w.horizon_input.push(v.horizon_input);
+        w.predictions.push(v.xp);
+        if constexpr (Horizon::has_state) {
+            if (c.traits.predicts_state) w.horizon_current = horizon_next;
+        }
+        if (uses_filter(c)) w.filter_current = 1u - w.filter_current;
+        Recorded &t = w.last;
+        t.dhat = v.dhat;
+        t.dpred = v.Dhat;
+        t.chi = v.chi;
+        t.u = v.u;
+        t.steps += t.steps != UINT32_MAX ? 1u : 0u;
+    }
+
+    /// Whether the robustness filter runs: a configuration, not data.
+    static bool uses_filter(const Constants &c) { return c.traits.corrects_prediction && c.filter_pole > Scalar(0); }
 
     /// (3d) chi(k) = xp(k) + e_f(k). The prediction error e(k) = x(k) - xp(k-h) counts once
     /// xp(k-h) exists; the "exists" test is a 0/1 weight rather than a branch, so steps
     /// before and after k = h cost the same. The robustness filter
     /// e_f(k) = p e_f(k-1) + (1 - p) e(k) starts from e_f = 0 and writes its next state into
     /// its spare buffer (state_.filtered_error, the one not current), like the predictor.
-    /// With p = 0 (the paper, a configuration, not data) e_f is e itself, taken as it is:
-    /// today's bits, signed zeros included.
+    /// With p = 0 (the paper, a configuration, not data) e_f is e itself, taken as it is, with
+    /// no product by 1 - p that could change a bit (a signed zero) of the paper's controller.
     template <typename StateVec>
     DPC_ALWAYS_INLINE static void correct_prediction(const Constants &c, State &state_,
                                                      const Eigen::MatrixBase<StateVec> &x, const VecX &xp, VecX &chi) {
         const State &s = state_;
         const int h = c.h;
-        if (c.mode == Mode::None) {
+        if (!c.traits.predicts_state) {
             chi = x;
-        } else if (uses_prediction_correction(c.mode)) {
+        } else if (c.traits.corrects_prediction) {
             const Scalar have_past_prediction = s.last.steps >= static_cast<std::uint32_t>(h) ? Scalar(1) : Scalar(0);
             const VecX &past_prediction = s.predictions.newest(h - 1);
             if (uses_filter(c)) {

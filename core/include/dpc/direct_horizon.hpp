@@ -9,6 +9,7 @@
 #include "dpc/dims.hpp"
 #include "dpc/compiler.hpp"
 #include "dpc/horizon_kernel.hpp"
+#include "dpc/horizon_powers.hpp"
 #include "dpc/ring_buffer.hpp"
 #include "dpc/small_linalg.hpp"
 
@@ -31,19 +32,10 @@ public:
     /// Init-time. Precondition: 1 <= delay_steps <= Capacity (the configuration checks).
     void configure(const MatXX &A, const MatXU &B, int delay_steps) {
         h_ = delay_steps;
-        MatXU power_times_B = B;  // A^i B
-        horizon_input_sum_.setZero();
-        for (int i = 0; i < Capacity; ++i) {
-            if (i < h_) {
-                table_[i] = power_times_B;
-                horizon_input_sum_ += power_times_B;
-                power_times_B = (A * power_times_B).eval();
-            } else {
-                table_[i].setZero();  // never read; kept defined
-            }
-        }
-        A_h_.setIdentity();
-        for (int i = 0; i < h_; ++i) A_h_ = (A * A_h_).eval();
+        for (MatXU &entry : table_) entry.setZero();  // entries i >= h are never read; kept defined
+        walk_input_powers(A, B, h_, [this](int i, const MatXU &A_i_B) { table_[i] = A_i_B; });
+        horizon_input_sum_ = dpc::horizon_input_sum(A, B, h_);
+        A_h_ = state_power(A, h_);
     }
 
     /// xp = A^h x + sum_{i<h} A^i B w(k-1-i), where `horizon_inputs.newest(i)` is w(k-1-i).

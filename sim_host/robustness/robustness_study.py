@@ -1,10 +1,12 @@
-"""The robustness study of README's Robustness section: the paper study with the world
-unlike the model, every figure measured by dpc_sim and dpc_campaign runs.
+"""The robustness study of docs/robustness.md: the paper study with the world unlike the
+model, every figure measured by dpc_sim and dpc_campaign runs.
 
-    robustness_study.py BUILD_DIR OUT_DIR [--quick]
+    robustness_study.py BUILD_DIR OUT_DIR [--quick] [--no-campaign]
 
 Writes OUT_DIR/robustness.md (every table, with the command of each) and leaves each run's
-files in OUT_DIR/<case>/. --quick runs 2000-sample studies and a 50-run campaign (CI).
+files in OUT_DIR/<case>/. --quick runs 2000-sample studies and a 50-run campaign (CI);
+--no-campaign leaves the Monte Carlo campaign out (docs/regenerate.py --check reruns the
+rest, the cheap part).
 Figures are on the true state; angles in deg.
 """
 import csv
@@ -92,6 +94,15 @@ def window_figures(d, start, length):
     return peak, [math.sqrt(s / n) for s in sq]
 
 
+def monte_carlo(s, out, runs, quick):
+    mc = os.path.join(out, "campaign")
+    run([s.campaign, "--runs", str(runs), "--out", mc] + (["--steps", str(s.steps)] if quick else []))
+    md = ["### Monte Carlo (`dpc_campaign --runs %d`)" % runs, ""]
+    with open(os.path.join(mc, "campaign.md")) as f:
+        md += [line.rstrip("\n") for line in f]
+    return md + ["", "Figure: `%s`." % os.path.join(mc, "campaign.png"), ""]
+
+
 def main():
     if len(sys.argv) < 3:
         sys.stderr.write(__doc__)
@@ -162,13 +173,8 @@ def main():
                                                  " / ".join("%.4f" % v for v in rms)))
     md += ["", "Commands: `dpc_sim --dropout %d:50 --dropout-handling bridge`, `... hold`." % start, ""]
 
-    runs = 50 if quick else 1000
-    mc = os.path.join(out, "campaign")
-    run([s.campaign, "--runs", str(runs), "--out", mc] + (["--steps", str(s.steps)] if quick else []))
-    md += ["### Monte Carlo (`dpc_campaign --runs %d`)" % runs, ""]
-    with open(os.path.join(mc, "campaign.md")) as f:
-        md += [line.rstrip("\n") for line in f]
-    md += ["", "Figure: `%s`." % os.path.join(mc, "campaign.png"), ""]
+    if "--no-campaign" not in sys.argv[3:]:
+        md += monte_carlo(s, out, 50 if quick else 1000, quick)
 
     with open(os.path.join(out, "robustness.md"), "w") as f:
         f.write("\n".join(md) + "\n")

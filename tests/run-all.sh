@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The project's whole test suite: host Release build (-Werror) with every test and the API
 # reference, the same under ASan/UBSan, and the Cortex-M7 and Cortex-M4 cross builds with
-# their emulated tests under QEMU; then the README's walkthrough, coverage of core/, 60 s
-# of fuzzing, the static analysis, and short runs of the robustness study and the
-# benchmark suite, so that none of them can rot.
+# their emulated tests under QEMU; then the design walkthrough of docs/design.md, coverage
+# of core/, 60 s of fuzzing, the static analysis, the documentation site and its generated
+# tables, and short runs of the robustness study and the benchmark suite, so that none of
+# them can rot.
 # Usage: tests/run-all.sh [preset ...]  (default: all four presets and everything after them)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -25,7 +26,7 @@ for preset in "${presets[@]}"; do
   fi
 done
 if [ $# -eq 0 ]; then
-  phase "README walkthrough, Your own helicopter (tests/walkthrough.sh)"
+  phase "design walkthrough, Your own helicopter in docs/design.md (tests/walkthrough.sh)"
   tests/walkthrough.sh
   phase "coverage of core/ (>= 95 % lines, >= 90 % branches)"
   tests/coverage.sh
@@ -33,6 +34,8 @@ if [ $# -eq 0 ]; then
   tests/fuzz/run_fuzz.sh 60
   phase "static analysis: clang-tidy and cppcheck over core/, hal/, firmware/ (a finding fails)"
   tests/static_analysis.sh
+  phase "documentation: the site strictly, its links, the generated tables (tests/docs_check.sh)"
+  tests/docs_check.sh
   phase "robustness study, short run (out/robustness-quick/)"
   /usr/bin/python3 sim_host/robustness/robustness_study.py build out/robustness-quick --quick
   phase "benchmarks, short run (figures into out/bench/)"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs README.md's "Your own helicopter" walkthrough verbatim: every line of the ```sh
+# Runs docs/design.md's "Your own helicopter" walkthrough verbatim: every line of the ```sh
 # blocks between <!-- walkthrough:begin --> and <!-- walkthrough:end -->, in order, in one
 # shell from the repository's root, stopping at the first command that fails.
 set -euo pipefail
@@ -10,9 +10,9 @@ script=$(awk '
   on && /^```sh$/              { block = 1; next }
   on && block && /^```$/       { block = 0; next }
   on && block                  { print }
-' README.md)
+' docs/design.md)
 if [ -z "$script" ]; then
-  echo "walkthrough.sh: no sh block between the walkthrough markers in README.md" >&2
+  echo "walkthrough.sh: no sh block between the walkthrough markers in docs/design.md" >&2
   exit 1
 fi
 printf '%s\n' "$script" | bash -euxo pipefail

@@ -10,6 +10,7 @@ packages=(
   qemu-system-arm                                      # firmware-in-the-loop on emulated M7/M4
   valgrind                                             # host instruction counts (benchmarks)
   doxygen                                              # the API reference (cmake --build build --target docs)
+  mkdocs                                               # the documentation site (docs/build-site.sh)
   gcovr                                                # coverage of core/ (tests/coverage.sh)
   clang-14 libclang-rt-14-dev                          # libFuzzer, ASan, UBSan (tests/fuzz/run_fuzz.sh)
   clang-tidy-14 cppcheck                               # static analysis (tests/static_analysis.sh)

@@ -18,7 +18,8 @@ pitch reference and the disturbance share one frequency. A rung whose design fil
 unchanged and whose visited.csv exists is read back instead of searched again. The rungs run from the strictest down, each seeded with
 the best designs of the stricter ones (feasible for it too), so that a front cannot rise as
 the requirement loosens. Then draws OUT_DIR/front.png (the best worst-axis tracking of the
-paper scenario relative to the paper design, against g) and writes OUT_DIR/front.csv. A rung
+paper scenario relative to the paper design, against g) and writes OUT_DIR/front.csv and
+OUT_DIR/front.md (the same as a table). A rung
 without a feasible design is drawn as such. --quick runs a small search (the pipeline, not
 the front). The shipped recommended design is drawn too, from dpc_design's report of it.
 Progress (series, rung, elapsed) goes to stderr.
@@ -145,7 +146,30 @@ def main():
                 w.writerow([name, g, int(b is not None)]
                            + ([b["score"], b["rms_phi_deg"], b["rms_theta_deg"], b["rms_psi_deg"], b["ff_rms_phi_deg"],
                                b["ff_rms_theta_deg"], b["ff_rms_psi_deg"]] if b else [""] * 7))
+    with open(os.path.join(args.out, "front.md"), "w") as f:
+        f.write(front_table(results))
     draw(results, recommended_point(exe, args.out), os.path.join(args.out, "front.png"), args.quick)
+
+
+def front_table(results):
+    """front.md: a row per rung, a column per series: the best design's worst-axis score and
+    its RMS per axis without and with feedforward, in deg."""
+    names = list(results)
+    titles = {"plain": "paper scenario, no feedforward", "ff_not_worse": "and feedforward not worse",
+              "no_cancellation": "and no cancellation"}
+    lines = ["| input gain up to | " + " | ".join(titles.get(n, n) for n in names) + " |",
+             "|---:|" + "---|" * len(names)]
+    best = {n: dict(rows) for n, rows in results.items()}
+    for g in sorted({g for rows in results.values() for g, _ in rows}):
+        cells = []
+        for n in names:
+            b = best[n].get(g)
+            cells.append("none found" if not b else "%.2fx: %s (ff %s)" % (
+                float(b["score"]),
+                " / ".join("%.3f" % float(b[k]) for k in ("rms_phi_deg", "rms_theta_deg", "rms_psi_deg")),
+                " / ".join("%.3f" % float(b[k]) for k in ("ff_rms_phi_deg", "ff_rms_theta_deg", "ff_rms_psi_deg"))))
+        lines.append("| %g | %s |" % (g, " | ".join(cells)))
+    return "\n".join(lines) + "\n"
 
 
 def draw(results, recommended, path, quick):

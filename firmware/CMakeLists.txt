@@ -107,7 +107,7 @@ mps2_add_qemu_test(fc_fault_nan_state fc_fault_nan_state STATUS 5
                    REGEX "rejected k=500 status=-15 [(]state x[(]k[)] holds a NaN or Inf; step rejected[)].*steps 1000 rejected 1 first_status -15 at 500"
                    TIMEOUT 60)
 
-# Constants in flash (README "Constants in flash"): a constants_dump image prints the bytes
+# Constants in flash (docs/c-api.md, "Constants in flash"): a constants_dump image prints the bytes
 # of a configuration's dpc_constants_t as computed on this target; at build time QEMU runs
 # it and its output becomes a header (generated/<header>) defining
 # DPC_FLASH_CONSTANTS_INITIALIZER, for a const object in the code region.
@@ -127,7 +127,7 @@ function(fc_add_flash_constants image header)
   add_custom_target(${image}_header ALL DEPENDS "${flash_constants_dir}/${header}")
 endfunction()
 
-# A design of one's own (README "Your own helicopter"): -DDPC_DESIGN_HEADER=design.h, a header
+# A design of one's own (docs/design.md, "Your own helicopter"): -DDPC_DESIGN_HEADER=design.h, a header
 # dpc_design wrote, builds fc_design, the paper scenario flown with that configuration.
 set(DPC_DESIGN_HEADER "" CACHE FILEPATH "Header written by dpc_design --header: builds the fc_design image and its QEMU test")
 if(DPC_DESIGN_HEADER)

@@ -2,7 +2,7 @@
 // on this target for the paper's configuration (or, built with FC_DESIGN_HEADER, for that
 // header's dpc_design_config). Firmware compiles the header into a `const dpc_constants_t`,
 // which the linker places in flash, and runs dpc_state_step on it: the constants then cost
-// no RAM and no init time (README, "Constants in flash").
+// no RAM and no init time (docs/c-api.md, "Constants in flash").
 //
 // The bytes belong to the library build that computed them (compiler and flags,
 // DPC_MAX_DELAY, DPC_MAX_ORDER, the horizon form): computing them on the target with that

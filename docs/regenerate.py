@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Rewrites the generated tables of the documentation from the commands that produce them.
 
-    docs/regenerate.py [--check] [--all [--no-run]] [PAGE.md ...]
+    docs/regenerate.py [--check] [--all [--no-run]] [--only=TEXT] [PAGE.md ...]
 
 A generated block of a page (README.md and docs/*.md by default) is
 
@@ -20,6 +20,7 @@ A generated block of a page (README.md and docs/*.md by default) is
   marker with today's date and the commit; the default run and --check leave them as they
   are. Everything else is cheap and is rerun every time.
 
+--only=TEXT limits the run to the blocks whose command contains TEXT.
 --no-run takes the blocks from their SOURCE files as they are, without running the
 commands: for an expensive command just run by hand (sim_host/bench/run_bench.sh, say).
 Without --check the blocks are rewritten in place. With --check nothing is written: the
@@ -137,8 +138,10 @@ def main(argv):
     check = "--check" in argv
     rerun_expensive = "--all" in argv
     run_commands = "--no-run" not in argv
+    only = next((a[len("--only="):] for a in argv if a.startswith("--only=")), "")
     pages = [a for a in argv if not a.startswith("--")]
-    if any(a.startswith("--") and a not in ("--check", "--all", "--no-run") for a in argv):
+    if any(a.startswith("--") and a not in ("--check", "--all", "--no-run") and not a.startswith("--only=")
+           for a in argv):
         sys.exit(__doc__)
     if check and rerun_expensive:
         sys.exit("regenerate: --check compares the cheap blocks only; it does not take --all")
@@ -151,6 +154,8 @@ def main(argv):
             lines = f.read().split("\n")
         changed = False
         for block in reversed(blocks_of(page, lines)):  # from the end, so indices stay valid
+            if only not in block.command:
+                continue
             if block.expensive and not rerun_expensive:
                 skipped += 1
                 continue

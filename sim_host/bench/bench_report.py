@@ -109,7 +109,7 @@ def stack_from_callgraph(ci_path, su_path, root="dpc_step"):
 # ------------------------------------------------------------------------------ FLOPs
 def flops_per_step(h, r, max_order, mode="proposed", horizon="constant-time"):
     """Floating-point operations of one step as implemented: a multiply-add counts 2,
-    a multiply or an add 1. 'algorithm': the arithmetic of MODEL.md section 3 at order r
+    a multiply or an add 1. 'algorithm': the arithmetic of docs/model.md section 3 at order r
     with the given horizon form; 'executed': with the predictor padded to max_order;
     'checks': the finiteness probes."""
     mac = lambda n: 2 * n  # noqa: E731
@@ -244,7 +244,7 @@ def main(argv):
             b, a = slope(pts) if len(pts) >= 2 else (float("nan"), float("nan"))
             fits[label] = {"slope": b, "intercept": a, "points": pts}
             md.append("| %s | %s | %.2f |" % (label, " | ".join(row), b))
-        md.append("\nn/a: r <= h - 2 is required (MODEL.md 3b). Each cell is the exact count at k = 0, h-1, h and"
+        md.append("\nn/a: r <= h - 2 is required (docs/model.md 3b). Each cell is the exact count at k = 0, h-1, h and"
                   " 2h+2 (min-max when they differ). Slope: least squares over the valid points. Rows 0-4 and"
                   " classic use the build's horizon form; the last four rows run both forms in the same image.\n")
         report["scaling_fits_m7"] = fits
@@ -314,7 +314,8 @@ def main(argv):
     md.append("## Memory\n")
     if m7 and m7["sizeof"]:
         md.append("sizeof(dpc::Controller<float, 6, 3, capacity, MaxOrder>) on the target; dpc_t wraps it with a"
-                  " 4-byte magic word, rounded up by the DPC_STORAGE_BYTES formula (8640 B at the default 64, 4).\n")
+                  " 4-byte magic word, rounded up by the DPC_STORAGE_BYTES formula (%d B at the default 64, 4).\n"
+                  % m7["sizeof_dpc_t"])
         md.append("| capacity (max delay) | sizeof, MaxOrder 4 [B] | sizeof, MaxOrder 2 [B] |")
         md.append("|---:|---:|---:|")
         for c, v in sorted(m7["sizeof"].items()):
@@ -337,7 +338,7 @@ def main(argv):
     if m7:
         prop = m7["modes"].get("proposed")
         md.append("## Arithmetic per step (proposed, h = 30, r = 2, C API MaxOrder 4, %s horizon)\n" % build_horizon)
-        md.append("FLOPs of MODEL.md section 3: %d (multiply-add = 2); executed with the predictor padded to order 4: %d;"
+        md.append("FLOPs of docs/model.md section 3: %d (multiply-add = 2); executed with the predictor padded to order 4: %d;"
                   " finiteness checks: %d more." % (flops["algorithm"], flops["executed"], flops["checks"]))
         if prop:
             md.append(" Cortex-M7 -O2: %d instructions, i.e. %.2f instructions per algorithm FLOP, %.2f per executed FLOP"

@@ -171,7 +171,7 @@ TEST_CASE("dpc_init rejects each invalid configuration with its own status") {
               c.T = 1e10f;
               c.omega0 = 1e-10f;
               c.predictor_order = 4;
-          }) != DPC_OK);
+          }) == DPC_ERR_PRECOMPUTE_OVERFLOW);
     CHECK(dpc_init(nullptr, nullptr) == DPC_ERR_NULL_POINTER);
     auto s = fresh_storage(0);
     CHECK(dpc_init(s.get(), nullptr) == DPC_ERR_NULL_POINTER);

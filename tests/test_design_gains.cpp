@@ -127,9 +127,9 @@ TEST_CASE("predictor rules: r <= h - 2 and 0 < omega0 T < 2, the message states 
     CHECK(dd::check_predictor(2, 0.35, 0.01, 30) == "");
     CHECK(dd::check_predictor(28, 0.35, 0.01, 30) == "");
     CHECK(dd::check_predictor(29, 0.35, 0.01, 30).find("r = 29 must satisfy 0 <= r <= h - 2 = 28") != std::string::npos);
-    CHECK(dd::check_predictor(-1, 0.35, 0.01, 30) != "");
+    CHECK(dd::check_predictor(-1, 0.35, 0.01, 30) == "predictor order r = -1 must satisfy 0 <= r <= h - 2 = 28");
     CHECK(dd::check_predictor(2, 200, 0.01, 30).find("omega0 T = 2") != std::string::npos);
-    CHECK(dd::check_predictor(2, 0, 0.01, 30) != "");
+    CHECK(dd::check_predictor(2, 0, 0.01, 30) == "predictor omega0 T = 0 must satisfy 0 < omega0 T < 2");
     CHECK(dd::check_predictor(2, 199.99, 0.01, 30) == "");
 }
 

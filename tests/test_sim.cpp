@@ -187,20 +187,27 @@ TEST_CASE("the command line parser accepts the documented flags and rejects anyt
         return parse_cli(args, c);
     };
     CHECK(error({"--out", "x"}) == "");
-    CHECK(error({}) != "");                                           // --out required
-    CHECK(error({"--bogus", "--out", "x"}) != "");
-    CHECK(error({"--controller", "pid", "--out", "x"}) != "");
-    CHECK(error({"--steps", "0", "--out", "x"}) != "");
-    CHECK(error({"--steps", "12x", "--out", "x"}) != "");
-    CHECK(error({"--steps", " 12", "--out", "x"}) != "");  // white space on either side alike
-    CHECK(error({"--steps", "12 ", "--out", "x"}) != "");
-    CHECK(error({"--omega0", " 0.5", "--out", "x"}) != "");
-    CHECK(error({"--steps"}) != "");                                  // missing value
-    CHECK(error({"--omega0", "-1", "--out", "x"}) != "");
-    CHECK(error({"--omega0", "nan", "--out", "x"}) != "");
-    CHECK(error({"--mass", "0", "--out", "x"}) != "");
-    CHECK(error({"--precision", "half", "--out", "x"}) != "");
-    CHECK(error({"--plant", "rigid", "--out", "x"}) != "");
-    CHECK(error({"--compare", "--controller", "none", "--out", "x"}) != "");
+    // Each refusal names the flag and the value it got (or that it got none).
+    CHECK(error({}) == "--out DIR is required (see --help)");
+    CHECK(error({"--bogus", "--out", "x"}) == "unknown argument '--bogus' (see --help)");
+    CHECK(error({"--controller", "pid", "--out", "x"}) ==
+          "--controller needs one of proposed, dob-hold, corrected, classic, none, got 'pid'");
+    CHECK(error({"--steps", "0", "--out", "x"}) == "--steps needs an integer in 1..1000000, got '0'");
+    CHECK(error({"--steps", "1000001", "--out", "x"}) == "--steps needs an integer in 1..1000000, got '1000001'");
+    CHECK(error({"--steps", "12x", "--out", "x"}) == "--steps needs an integer in 1..1000000, got '12x'");
+    // white space on either side alike
+    CHECK(error({"--steps", " 12", "--out", "x"}) == "--steps needs an integer in 1..1000000, got ' 12'");
+    CHECK(error({"--steps", "12 ", "--out", "x"}) == "--steps needs an integer in 1..1000000, got '12 '");
+    CHECK(error({"--omega0", " 0.5", "--out", "x"}) == "--omega0 needs a positive number [rad/s], got ' 0.5'");
+    CHECK(error({"--steps"}) == "--steps needs an integer in 1..1000000, got no value");
+    CHECK(error({"--omega0", "-1", "--out", "x"}) == "--omega0 needs a positive number [rad/s], got '-1'");
+    CHECK(error({"--omega0", "nan", "--out", "x"}) == "--omega0 needs a positive number [rad/s], got 'nan'");
+    CHECK(error({"--mass", "0", "--out", "x"}) == "--mass needs a positive number [kg], got '0'");
+    CHECK(error({"--precision", "half", "--out", "x"}) == "--precision needs float or double, got 'half'");
+    CHECK(error({"--plant", "rigid", "--out", "x"}) == "--plant needs discrete, continuous or nonlinear, got 'rigid'");
+    CHECK(error({"--compare", "--controller", "none", "--out", "x"}) ==
+          "--compare runs every controller; drop --controller");
+    CHECK(error({"--config", "a.json", "--config", "b.json", "--out", "x"}) ==
+          "--config given twice: 'a.json' and 'b.json'");
     CHECK(error({"--help"}) == "");
 }

@@ -135,12 +135,18 @@ std::string parse_cli(const std::vector<std::string> &args, CliOptions &out) {
     auto later = [&](Group g, std::function<void(Study<double> &)> f) { overrides.push_back({g, std::move(f)}); };
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string &flag = args[i];
+        bool given = false;  // the flag's value was on the command line
         auto value = [&](std::string &v) -> bool {
             if (i + 1 >= args.size()) return false;
             v = args[++i];
+            given = true;
             return true;
         };
         std::string v;
+        // A refused value: the flag, what it takes, and what it got.
+        auto needs = [&](const std::string &what) {
+            return flag + " needs " + what + (given ? ", got '" + v + "'" : ", got no value");
+        };
         double number = 0;
         long integer = 0;
         if (flag == "--help" || flag == "-h") {
@@ -150,45 +156,45 @@ std::string parse_cli(const std::vector<std::string> &args, CliOptions &out) {
         } else if (flag == "--no-plots") {
             out.plots = false;
         } else if (flag == "--config") {
-            if (!value(v) || v.empty()) return "--config needs a study file (JSON)";
-            if (config) return "--config given twice";
+            if (!value(v) || v.empty()) return needs("a study file (JSON)");
+            if (config) return "--config given twice: '" + *config + "' and '" + v + "'";
             config = v;
         } else if (flag == "--feedforward") {
             later(Group::Controller, [](Study<double> &s) { s.controller.feedforward = true; });
         } else if (flag == "--controller") {
             Mode m;
             if (!value(v) || !parse_mode(v, m))
-                return "--controller needs one of proposed, dob-hold, corrected, classic, none";
+                return needs("one of proposed, dob-hold, corrected, classic, none");
             have_controller = true;
             later(Group::Controller, [m](Study<double> &s) { s.controller.mode = m; });
         } else if (flag == "--steps") {
-            if (!value(v) || !parse_long(v, 1, 1000000L, integer)) return "--steps needs an integer in 1..1000000";
+            if (!value(v) || !parse_long(v, 1, 1000000L, integer)) return needs("an integer in 1..1000000");
             later(Group::Controller, [integer](Study<double> &s) { s.steps = integer; });
         } else if (flag == "--precision") {
-            if (!value(v) || (v != "float" && v != "double")) return "--precision needs float or double";
+            if (!value(v) || (v != "float" && v != "double")) return needs("float or double");
             out.precision = v == "float" ? Precision::Float : Precision::Double;
         } else if (flag == "--omega0") {
             if (!value(v) || !parse_double(v, number) || !(number > 0))
-                return "--omega0 needs a positive number [rad/s]";
+                return needs("a positive number [rad/s]");
             later(Group::Controller, [number](Study<double> &s) { s.controller.omega0_rad_s = number; });
         } else if (flag == "--order") {
-            if (!value(v) || !parse_long(v, 0, 255, integer)) return "--order needs an integer in 0..255";
+            if (!value(v) || !parse_long(v, 0, 255, integer)) return needs("an integer in 0..255");
             later(Group::Controller, [integer](Study<double> &s) { s.controller.predictor_order = static_cast<int>(integer); });
         } else if (flag == "--filter-pole") {
             if (!value(v) || !parse_double(v, number) || !(number >= 0 && number < 1))
-                return "--filter-pole needs a pole p with 0 <= p < 1";
+                return needs("a pole p with 0 <= p < 1");
             later(Group::Controller, [number](Study<double> &s) { s.controller.filter_pole = number; });
         } else if (flag == "--delay") {
-            if (!value(v) || !parse_double(v, number) || !(number > 0)) return "--delay needs a positive number [s]";
+            if (!value(v) || !parse_double(v, number) || !(number > 0)) return needs("a positive number [s]");
             later(Group::ModelAndPlant, [number](Study<double> &s) { s.delay_s = s.plant.delay_s = number; });
         } else if (flag == "--mass") {
-            if (!value(v) || !parse_double(v, number) || !(number > 0)) return "--mass needs a positive number [kg]";
+            if (!value(v) || !parse_double(v, number) || !(number > 0)) return needs("a positive number [kg]");
             later(Group::ModelAndPlant, [number](Study<double> &s) { s.model.mass = s.plant.heli.mass = number; });
         } else if (flag == "--counter-torque") {
-            if (!value(v) || !parse_double(v, number)) return "--counter-torque needs a finite number [N m]";
+            if (!value(v) || !parse_double(v, number)) return needs("a finite number [N m]");
             later(Group::ModelAndPlant, [number](Study<double> &s) { s.model.C_mr = s.plant.heli.C_mr = number; });
         } else if (flag == "--discretization") {
-            if (!value(v) || (v != "euler" && v != "zoh")) return "--discretization needs euler or zoh";
+            if (!value(v) || (v != "euler" && v != "zoh")) return needs("euler or zoh");
             const Discretization d = v == "euler" ? Discretization::Euler : Discretization::ZeroOrderHold;
             later(Group::ModelAndPlant, [d](Study<double> &s) { s.discretization = s.plant.discretization = d; });
         } else if (flag == "--plant") {
@@ -196,40 +202,40 @@ std::string parse_cli(const std::vector<std::string> &args, CliOptions &out) {
             if (value(v))
                 for (const PlantKind &k : kPlantKinds)
                     if (v == plant_kind_name(k)) kind = &k;
-            if (kind == nullptr) return "--plant needs discrete, continuous or nonlinear";
+            if (kind == nullptr) return needs("discrete, continuous or nonlinear");
             const PlantKind k = *kind;
             later(Group::PlantOnly, [k](Study<double> &s) { s.plant.kind = k; });
         } else if (flag == "--plant-mass") {
             if (!value(v) || !parse_double(v, number) || !(number > 0))
-                return "--plant-mass needs a positive number [kg]";
+                return needs("a positive number [kg]");
             later(Group::PlantOnly, [number](Study<double> &s) { s.plant.heli.mass = number; });
         } else if (flag == "--plant-delay") {
             if (!value(v) || !parse_double(v, number) || !(number >= 0))
-                return "--plant-delay needs a number >= 0 [s]";
+                return needs("a number >= 0 [s]");
             later(Group::PlantOnly, [number](Study<double> &s) { s.plant.delay_s = number; });
         } else if (flag == "--plant-input-gain") {
             if (!value(v) || !parse_double(v, number) || !(number > 0))
-                return "--plant-input-gain needs a positive number";
+                return needs("a positive number");
             later(Group::PlantOnly, [number](Study<double> &s) { s.plant.input_gain = number; });
         } else if (flag == "--servo-tau") {
             if (!value(v) || !parse_double(v, number) || !(number >= 0))
-                return "--servo-tau needs a time constant >= 0 [s]";
+                return needs("a time constant >= 0 [s]");
             later(Group::PlantOnly, [number](Study<double> &s) { s.plant.servo_tau_s = number; });
         } else if (flag == "--noise-angle") {
             if (!value(v) || !parse_double(v, number) || !(number >= 0))
-                return "--noise-angle needs a standard deviation >= 0 [deg]";
+                return needs("a standard deviation >= 0 [deg]");
             later(Group::Measurement, [number](Study<double> &s) { s.measurement.noise_angle_rad = number * kRadPerDeg; });
         } else if (flag == "--noise-rate") {
             if (!value(v) || !parse_double(v, number) || !(number >= 0))
-                return "--noise-rate needs a standard deviation >= 0 [deg/s]";
+                return needs("a standard deviation >= 0 [deg/s]");
             later(Group::Measurement, [number](Study<double> &s) { s.measurement.noise_rate_rad_s = number * kRadPerDeg; });
         } else if (flag == "--seed") {
-            if (!value(v) || !parse_long(v, 0, LONG_MAX, integer)) return "--seed needs an integer >= 0";
+            if (!value(v) || !parse_long(v, 0, LONG_MAX, integer)) return needs("an integer >= 0");
             later(Group::Measurement, [integer](Study<double> &s) { s.measurement.noise_seed = static_cast<std::uint64_t>(integer); });
         } else if (flag == "--dropout") {
             MeasurementSettings<double> gaps;
             if (!value(v) || !parse_gaps(v, gaps))
-                return "--dropout needs K:G[,K:G...]: gaps of G >= 1 samples from sample K, at most 16";
+                return needs("K:G[,K:G...]: gaps of G >= 1 samples from sample K, at most 16");
             later(Group::Measurement, [gaps](Study<double> &s) {
                 s.measurement.gap_count = gaps.gap_count;
                 for (int g = 0; g < gaps.gap_count; ++g) {
@@ -238,11 +244,11 @@ std::string parse_cli(const std::vector<std::string> &args, CliOptions &out) {
                 }
             });
         } else if (flag == "--dropout-handling") {
-            if (!value(v) || (v != "bridge" && v != "hold")) return "--dropout-handling needs bridge or hold";
+            if (!value(v) || (v != "bridge" && v != "hold")) return needs("bridge or hold");
             const DropoutHandling d = v == "bridge" ? DropoutHandling::Bridge : DropoutHandling::HoldLast;
             later(Group::Measurement, [d](Study<double> &s) { s.measurement.dropout_handling = d; });
         } else if (flag == "--out") {
-            if (!value(v) || v.empty()) return "--out needs a directory";
+            if (!value(v) || v.empty()) return needs("a directory");
             out.out_dir = v;
         } else {
             return "unknown argument '" + flag + "' (see --help)";

@@ -19,7 +19,7 @@ dpc_set_warnings(dpc_study)
 dpc_host_tool(dpc_study)
 
 # dpc_sim's command line, a library of its own so that the tests parse with it too.
-add_library(dpc_sim_cli STATIC dpc_sim/cli.cpp)
+add_library(dpc_sim_cli STATIC dpc_sim/cli.cpp dpc_sim/rejection.cpp)
 target_include_directories(dpc_sim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dpc_sim)
 target_link_libraries(dpc_sim_cli PUBLIC dpc_study)
 dpc_set_warnings(dpc_sim_cli)

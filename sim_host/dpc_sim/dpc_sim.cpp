@@ -8,6 +8,7 @@
 
 #include "cli.hpp"
 #include "plot_script.hpp"
+#include "rejection.hpp"
 #include "report.hpp"
 #include "simulation.hpp"
 #include "study_file.hpp"
@@ -46,8 +47,7 @@ int run_one(const LoadedStudy &study, Precision precision, const fs::path &dir, 
     }
     const SimResult r = run_simulation(study.study, precision);
     if (!dpc::ok(r.init_status)) {
-        std::fprintf(stderr, "dpc_sim: error: the study's %s configuration is rejected: %s\n", r.init_stage,
-                     dpc::status_string(r.init_status));
+        std::fprintf(stderr, "dpc_sim: error: %s\n", rejection_message(r).c_str());
         return kExitUsage;
     }
     metrics = compute_metrics(r);

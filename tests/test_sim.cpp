@@ -16,6 +16,7 @@
 #include "sim/plant/rk4_plant.hpp"
 #include "simulation.hpp"
 #include "support/paper_fixture.hpp"
+#include "support/temp_files.hpp"
 
 using namespace dpc;
 using namespace dpc::sim;
@@ -30,13 +31,6 @@ std::vector<std::string> split(const std::string &line) {
     return out;
 }
 
-std::filesystem::path temp_dir(const std::string &name) {
-    const auto dir = std::filesystem::temp_directory_path() / ("dpc_test_" + name);
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
-}
-
 }  // namespace
 
 TEST_CASE("trajectory.csv has the exact header and values that read back bit for bit") {
@@ -44,7 +38,7 @@ TEST_CASE("trajectory.csv has the exact header and values that read back bit for
     o.steps = 120;
     const SimResult r = run_simulation(o, Precision::Double);
     REQUIRE(r.samples.size() == 120);
-    const auto path = (temp_dir("csv") / "trajectory.csv").string();
+    const auto path = (dpc::test::fresh_temp_dir("test_csv") / "trajectory.csv").string();
     REQUIRE(write_trajectory_csv(r, path));
     std::ifstream in(path);
     std::string header;

@@ -14,26 +14,17 @@
 #include "sim/paper_study.hpp"
 #include "simulation.hpp"
 #include "study_file.hpp"
+#include "support/temp_files.hpp"
 
 using namespace dpc;
 using namespace dpc::sim;
 namespace fs = std::filesystem;
+using dpc::test::fresh_temp_dir;
+using dpc::test::write_text;
 
 namespace {
 
 const fs::path kScenarios = fs::path(DPC_SOURCE_DIR) / "sim_host" / "scenarios";
-
-fs::path temp_dir(const std::string &name) {
-    const auto dir = fs::temp_directory_path() / ("dpc_study_file_" + name);
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
-
-void write(const fs::path &p, const std::string &text) {
-    std::ofstream out(p, std::ios::binary);
-    out << text;
-}
 
 long first_difference(const SimResult &a, const SimResult &b) {
     if (a.samples.size() != b.samples.size()) return -2;
@@ -90,7 +81,7 @@ TEST_CASE("a study written by study_to_json reads back to the same study") {
 }
 
 TEST_CASE("a reference and a disturbance read from CSV run exactly as the same signals given as terms") {
-    const fs::path dir = temp_dir("csv");
+    const fs::path dir = fresh_temp_dir("study_file_csv");
     const Study<double> terms = paper_study<double>();
     const Reference<double> ref(terms.reference, terms.sample_period_s);
     const Disturbance<double> dist(terms.disturbance, terms.sample_period_s);
@@ -109,7 +100,7 @@ TEST_CASE("a reference and a disturbance read from CSV run exactly as the same s
             d << line;
         }
     }
-    write(dir / "study.json", R"({"steps": 3000, "reference": {"csv": "reference.csv"}, "disturbance": {"csv": "disturbance.csv"}})");
+    write_text(dir / "study.json", R"({"steps": 3000, "reference": {"csv": "reference.csv"}, "disturbance": {"csv": "disturbance.csv"}})");
     LoadedStudy csv;
     REQUIRE(read_study_file((dir / "study.json").string(), csv) == "");
     for (int m : {0, 1, 2}) {
@@ -193,16 +184,16 @@ const BadFile kBadFiles[] = {
 }  // namespace
 
 TEST_CASE("every malformed study file is one message naming the key or CSV line, and nothing is read") {
-    const fs::path dir = temp_dir("bad");
-    write(dir / "bad_header.csv", "d1,d2\n1,2\n");
-    write(dir / "short_row.csv", "d1,d2,d3\n1,2,3\n1,2\n");
-    write(dir / "bad_number.csv", "phi,theta,psi\n0.1,abc,0.3\n");
-    write(dir / "header_only.csv", "d1,d2,d3\n");
+    const fs::path dir = fresh_temp_dir("study_file_bad");
+    write_text(dir / "bad_header.csv", "d1,d2\n1,2\n");
+    write_text(dir / "short_row.csv", "d1,d2,d3\n1,2,3\n1,2\n");
+    write_text(dir / "bad_number.csv", "phi,theta,psi\n0.1,abc,0.3\n");
+    write_text(dir / "header_only.csv", "d1,d2,d3\n");
     CHECK(std::size(kBadFiles) >= 15);
     for (const BadFile &bad : kBadFiles) {
         CAPTURE(bad.name);
         const fs::path file = dir / "study.json";
-        write(file, bad.json);
+        write_text(file, bad.json);
         LoadedStudy out{paper_study<double>(), {}, "", ""};
         out.study.steps = 4321;  // must survive a failed read
         const std::string message = read_study_file(file.string(), out);

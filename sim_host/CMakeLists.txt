@@ -50,7 +50,7 @@ target_include_directories(dpc_parallel INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/pa
 target_link_libraries(dpc_parallel INTERFACE Threads::Threads)
 
 # The Monte Carlo campaign (dpc_campaign): perturbed plants, every controller, shards.
-add_library(dpc_campaign_lib STATIC campaign/campaign.cpp)
+add_library(dpc_campaign_lib STATIC campaign/campaign.cpp campaign/shard_merge.cpp)
 target_include_directories(dpc_campaign_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/campaign)
 target_link_libraries(dpc_campaign_lib PUBLIC dpc_study dpc_parallel)
 dpc_set_warnings(dpc_campaign_lib)

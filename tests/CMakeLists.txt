@@ -21,6 +21,7 @@ add_executable(dpc_tests
   test_measurement_noise.cpp
   test_dropout.cpp
   test_campaign.cpp
+  test_campaign_merge.cpp
   test_correction_filter.cpp
   test_horizon_constant_time.cpp
   test_split_api.cpp

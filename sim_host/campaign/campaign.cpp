@@ -2,12 +2,8 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -52,26 +48,6 @@ std::string table_number(double v) {
 }
 
 std::string json_value(double v) { return std::isfinite(v) ? number(v) : "null"; }
-
-bool parse_field(const std::string &s, double &v) {
-    if (s == "inf") {
-        v = HUGE_VAL;
-        return true;
-    }
-    char *end = nullptr;
-    errno = 0;
-    v = std::strtod(s.c_str(), &end);
-    return !s.empty() && errno == 0 && end == s.c_str() + s.size();
-}
-
-bool mode_from(const std::string &name, Mode &m) {
-    for (int i = 0; i <= 4; ++i)
-        if (name == mode_name(static_cast<Mode>(i))) {
-            m = static_cast<Mode>(i);
-            return true;
-        }
-    return false;
-}
 
 }  // namespace
 
@@ -204,6 +180,10 @@ std::vector<ModeSummary> summarize(const CampaignSpec &spec, const std::vector<R
     return out;
 }
 
+const char *const kRunsCsvColumns =
+    "run,mode,Ixx_factor,Iyy_factor,Izz_factor,Ixz_factor,S_factor,gamma_factor,mass_kg,delay_error,noise_seed,"
+    "bounded,rms_phi_deg,rms_theta_deg,rms_psi_deg";
+
 std::string runs_csv_header(const CampaignSpec &spec) {
     std::ostringstream h;
     h << "# dpc_campaign runs=" << spec.runs << " seed=" << spec.seed << " inertia_spread=" << number(spec.inertia_spread)
@@ -220,8 +200,7 @@ bool write_runs_csv(const CampaignSpec &spec, const std::vector<RunRecord> &reco
     std::FILE *f = std::fopen(path.c_str(), "w");
     if (f == nullptr) return false;
     std::fprintf(f, "%s\n", runs_csv_header(spec).c_str());
-    std::fprintf(f, "run,mode,Ixx_factor,Iyy_factor,Izz_factor,Ixz_factor,S_factor,gamma_factor,mass_kg,delay_error,"
-                    "noise_seed,bounded,rms_phi_deg,rms_theta_deg,rms_psi_deg\n");
+    std::fprintf(f, "%s\n", kRunsCsvColumns);
     for (const RunRecord &r : records) {
         const RunDraw &d = r.draw;
         std::fprintf(f, "%ld,%s,%s,%s,%s,%s,%s,%s,%s,%d,%llu,%d,%s,%s,%s\n", d.index, mode_name(r.mode),
@@ -233,52 +212,6 @@ bool write_runs_csv(const CampaignSpec &spec, const std::vector<RunRecord> &reco
     }
     const bool good = std::ferror(f) == 0;
     return std::fclose(f) == 0 && good;
-}
-
-std::string read_runs_csv(const std::string &path, std::string &header, std::vector<RunRecord> &records) {
-    std::ifstream in(path);
-    if (!in) return "cannot read '" + path + "' (" + std::strerror(errno) + ")";
-    std::string line;
-    long line_no = 0;
-    auto at = [&](const std::string &what) { return path + ":" + std::to_string(line_no) + ": " + what; };
-    if (!std::getline(in, header) || header.rfind("# dpc_campaign ", 0) != 0) {
-        line_no = 1;
-        return at("expected the '# dpc_campaign ...' line of a dpc_campaign runs.csv");
-    }
-    line_no = 2;
-    if (!std::getline(in, line) || line.rfind("run,mode,", 0) != 0) return at("expected the column header");
-    std::vector<RunRecord> read;
-    while (std::getline(in, line)) {
-        ++line_no;
-        if (line.empty()) continue;
-        std::vector<std::string> f;
-        std::stringstream ss(line);
-        std::string cell;
-        while (std::getline(ss, cell, ',')) f.push_back(cell);
-        if (f.size() != 15) return at("expected 15 fields, got " + std::to_string(f.size()));
-        RunRecord r;
-        double v[15] = {};
-        for (size_t i : {0, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14})
-            if (i != 10 && !parse_field(f[i], v[i])) return at("field " + std::to_string(i + 1) + ": not a number: '" + f[i] + "'");
-        if (!mode_from(f[1], r.mode)) return at("unknown mode '" + f[1] + "'");
-        char *end = nullptr;
-        r.draw.noise_seed = std::strtoull(f[10].c_str(), &end, 10);
-        if (f[10].empty() || *end != '\0') return at("field 11: not a seed: '" + f[10] + "'");
-        r.draw.index = static_cast<long>(v[0]);
-        r.draw.Ixx_factor = v[2];
-        r.draw.Iyy_factor = v[3];
-        r.draw.Izz_factor = v[4];
-        r.draw.Ixz_factor = v[5];
-        r.draw.S_factor = v[6];
-        r.draw.gamma_factor = v[7];
-        r.draw.mass_kg = v[8];
-        r.draw.delay_error = static_cast<int>(v[9]);
-        r.bounded = v[11] != 0;
-        r.last60_rms_deg = {v[12], v[13], v[14]};
-        read.push_back(r);
-    }
-    records = std::move(read);
-    return "";
 }
 
 bool write_campaign_tables(const CampaignSpec &spec, const std::vector<ModeSummary> &summary, const std::string &dir) {

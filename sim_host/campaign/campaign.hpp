@@ -89,10 +89,10 @@ std::vector<ModeSummary> summarize(const CampaignSpec &spec, const std::vector<R
 
 /// runs.csv: one row per run and mode, round-trip exact (%.17g), with a header naming the
 /// campaign (seed, runs, draws) so that shards can be checked against each other.
+/// It is read back by shard_merge.hpp.
 std::string runs_csv_header(const CampaignSpec &spec);
+extern const char *const kRunsCsvColumns;  ///< runs.csv's second line
 bool write_runs_csv(const CampaignSpec &spec, const std::vector<RunRecord> &records, const std::string &path);
-/// Reads a runs.csv; "" on success, else the message naming the file and line.
-std::string read_runs_csv(const std::string &path, std::string &header, std::vector<RunRecord> &records);
 
 /// campaign.md, campaign.csv and campaign.json from the records (the same bytes for the
 /// same records, however they were produced).

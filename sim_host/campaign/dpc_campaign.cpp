@@ -16,6 +16,7 @@
 
 #include "campaign.hpp"
 #include "plot_script.hpp"
+#include "shard_merge.hpp"
 #include "sim/paper_study.hpp"
 
 
@@ -102,76 +103,20 @@ int merge(const std::vector<std::string> &args) {
         std::fprintf(stderr, "dpc_campaign: error: merge needs --out DIR and at least one shard directory\n");
         return kExitUsage;
     }
-    std::string header;
-    std::vector<RunRecord> all;
-    for (const std::string &dir : shards) {
-        std::string h;
-        std::vector<RunRecord> part;
-        const std::string error = read_runs_csv((fs::path(dir) / "runs.csv").string(), h, part);
+    std::vector<RunsShard> read(shards.size());
+    for (size_t i = 0; i < shards.size(); ++i) {
+        const std::string error = read_runs_csv((fs::path(shards[i]) / "runs.csv").string(), read[i]);
         if (!error.empty()) {
             std::fprintf(stderr, "dpc_campaign: error: %s\n", error.c_str());
             return kExitUsage;
         }
-        if (!header.empty() && h != header) {
-            std::fprintf(stderr, "dpc_campaign: error: %s/runs.csv is of another campaign ('%s', not '%s')\n", dir.c_str(),
-                         h.c_str(), header.c_str());
-            return kExitUsage;
-        }
-        header = h;
-        all.insert(all.end(), part.begin(), part.end());
     }
-    // the campaign's settings, from the shards' common header
     CampaignSpec spec;
-    spec.base = LoadedStudy{paper_study<double>(), {}, "", ""};
-    unsigned long long seed = 0;
-    long runs = 0, steps = 0;
-    char modes[128] = {0}, precision[16] = {0};
-    if (std::sscanf(header.c_str(), "# dpc_campaign runs=%ld seed=%llu", &runs, &seed) != 2) {
-        std::fprintf(stderr, "dpc_campaign: error: cannot read the campaign line '%s'\n", header.c_str());
+    std::vector<RunRecord> all;
+    const std::string error = merge_shards(read, spec, all);
+    if (!error.empty()) {
+        std::fprintf(stderr, "dpc_campaign: error: %s\n", error.c_str());
         return kExitUsage;
-    }
-    char study[32] = {0};
-    const size_t at_study = header.find(" study=");
-    if (at_study == std::string::npos ||
-        std::sscanf(header.c_str() + at_study, " study=%31s steps=%ld precision=%15s modes=%127s", study, &steps,
-                    precision, modes) != 4) {
-        std::fprintf(stderr, "dpc_campaign: error: cannot read the campaign line '%s'\n", header.c_str());
-        return kExitUsage;
-    }
-    spec.runs = runs;
-    spec.seed = seed;
-    spec.study_id = study;
-    spec.base.study.steps = steps;
-    spec.precision = std::string(precision) == "double" ? Precision::Double : Precision::Float;
-    spec.modes.clear();
-    for (const char *m = modes; *m != '\0';) {
-        const char *comma = std::strchr(m, ',');
-        const std::string name = comma ? std::string(m, comma) : std::string(m);
-        for (int i = 0; i <= 4; ++i)
-            if (name == dpc::mode_name(static_cast<dpc::Mode>(i))) spec.modes.push_back(static_cast<dpc::Mode>(i));
-        m = comma ? comma + 1 : m + std::strlen(m);
-    }
-    if (runs_csv_header(spec) != header) {
-        std::fprintf(stderr, "dpc_campaign: error: the shards were drawn with settings this merge does not know: '%s'\n",
-                     header.c_str());
-        return kExitUsage;
-    }
-    // every run exactly once per mode
-    std::stable_sort(all.begin(), all.end(), [&](const RunRecord &a, const RunRecord &b) {
-        const auto pos = [&](dpc::Mode m) { return std::find(spec.modes.begin(), spec.modes.end(), m) - spec.modes.begin(); };
-        return a.draw.index != b.draw.index ? a.draw.index < b.draw.index : pos(a.mode) < pos(b.mode);
-    });
-    if (all.size() != static_cast<size_t>(runs) * spec.modes.size()) {
-        std::fprintf(stderr, "dpc_campaign: error: the shards hold %zu records, the campaign has %ld runs of %zu modes\n",
-                     all.size(), runs, spec.modes.size());
-        return kExitUsage;
-    }
-    for (size_t i = 0; i < all.size(); ++i) {
-        const long run = static_cast<long>(i / spec.modes.size());
-        if (all[i].draw.index != run || all[i].mode != spec.modes[i % spec.modes.size()]) {
-            std::fprintf(stderr, "dpc_campaign: error: run %ld is missing or given twice in the shards\n", run);
-            return kExitUsage;
-        }
     }
     std::error_code ec;
     fs::create_directories(out, ec);

@@ -11,6 +11,7 @@
 #include <map>
 
 #include "sim/paper_study.hpp"
+#include "whole_number.hpp"
 
 namespace dpc::sim {
 
@@ -46,15 +47,6 @@ std::string first_difference(const std::string &line, const std::string &referen
 std::string quoted(const std::string &line) {
     constexpr size_t kShown = 80;
     return "'" + (line.size() > kShown ? line.substr(0, kShown) + "..." : line) + "'";
-}
-
-/// A whole decimal integer in [lo, hi], nothing around it.
-bool parse_integer(const std::string &s, long long lo, long long hi, long long &v) {
-    if (s.empty() || !(std::isdigit(static_cast<unsigned char>(s[0])) || s[0] == '-')) return false;
-    char *end = nullptr;
-    errno = 0;
-    v = std::strtoll(s.c_str(), &end, 10);
-    return errno == 0 && end == s.c_str() + s.size() && v >= lo && v <= hi;
 }
 
 bool parse_unsigned(const std::string &s, unsigned long long &v) {
@@ -97,7 +89,7 @@ std::string read_row(const std::vector<std::string> &f, const std::vector<std::s
     if (f.size() != columns.size())
         return "expected " + std::to_string(columns.size()) + " fields, got " + std::to_string(f.size());
     long long run = 0;
-    if (!parse_integer(f[0], 0, spec.runs - 1, run))
+    if (!parse_whole_number(f[0], 0, spec.runs - 1, run))
         return "run: expected a run index in 0.." + std::to_string(spec.runs - 1) + " (runs=" +
                std::to_string(spec.runs) + " on line 1), got '" + f[0] + "'";
     Mode mode = Mode::Proposed;
@@ -115,13 +107,13 @@ std::string read_row(const std::vector<std::string> &f, const std::vector<std::s
         if (v != drawn[c - 2]) return columns[c] + " = " + f[c] + not_drawn;
     }
     long long delay_error = 0;
-    if (!parse_integer(f[9], -spec.delay_error_max, spec.delay_error_max, delay_error) ||
+    if (!parse_whole_number(f[9], -spec.delay_error_max, spec.delay_error_max, delay_error) ||
         delay_error != draw.delay_error)
         return columns[9] + " = " + f[9] + not_drawn;
     unsigned long long noise_seed = 0;
     if (!parse_unsigned(f[10], noise_seed) || noise_seed != draw.noise_seed) return columns[10] + " = " + f[10] + not_drawn;
     long long bounded = 0;
-    if (!parse_integer(f[11], 0, 1, bounded)) return columns[11] + ": expected 0 or 1, got '" + f[11] + "'";
+    if (!parse_whole_number(f[11], 0, 1, bounded)) return columns[11] + ": expected 0 or 1, got '" + f[11] + "'";
     r.draw = draw;
     r.mode = mode;
     r.bounded = bounded == 1;
@@ -155,9 +147,9 @@ std::string campaign_from_runs_csv_header(const std::string &header, CampaignSpe
     c.base = LoadedStudy{paper_study<double>(), {}, "", ""};
     long long runs = 0, steps = 0;
     unsigned long long seed = 0;
-    if (!parse_integer(value["runs"], 1, LONG_MAX, runs)) return "runs=" + value["runs"] + ": expected a count >= 1";
+    if (!parse_whole_number(value["runs"], 1, LONG_MAX, runs)) return "runs=" + value["runs"] + ": expected a count >= 1";
     if (!parse_unsigned(value["seed"], seed)) return "seed=" + value["seed"] + ": expected an integer >= 0";
-    if (!parse_integer(value["steps"], 1, LONG_MAX, steps)) return "steps=" + value["steps"] + ": expected a count >= 1";
+    if (!parse_whole_number(value["steps"], 1, LONG_MAX, steps)) return "steps=" + value["steps"] + ": expected a count >= 1";
     const std::string &precision = value["precision"];
     if (precision != precision_name(Precision::Float) && precision != precision_name(Precision::Double))
         return "precision=" + precision + ": expected float or double";
@@ -215,7 +207,7 @@ std::string read_runs_csv(const std::string &path, RunsShard &shard) {
         long run = 0;
         if (row == 0) {  // the shard's first run is its own; it must start with the first mode
             long long first = 0;
-            if (!fields.empty() && parse_integer(fields[0], 0, s.spec.runs - 1, first)) run = static_cast<long>(first);
+            if (!fields.empty() && parse_whole_number(fields[0], 0, s.spec.runs - 1, first)) run = static_cast<long>(first);
         } else {
             run = s.records.front().draw.index + static_cast<long>(row / modes.size());
         }

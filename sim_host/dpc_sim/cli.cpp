@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "sim/paper_study.hpp"
+#include "whole_number.hpp"
 
 namespace dpc::sim {
 
@@ -79,11 +80,10 @@ bool parse_double(const std::string &s, double &v) {
 }
 
 bool parse_long(const std::string &s, long lo, long hi, long &v) {
-    if (!starts_like_a_number(s)) return false;
-    char *end = nullptr;
-    errno = 0;
-    v = std::strtol(s.c_str(), &end, 10);
-    return errno == 0 && end == s.c_str() + s.size() && v >= lo && v <= hi;
+    long long whole = 0;
+    if (!parse_whole_number(s, lo, hi, whole)) return false;
+    v = static_cast<long>(whole);
+    return true;
 }
 
 bool parse_mode(const std::string &s, Mode &m) {

@@ -19,7 +19,7 @@ dpc_set_warnings(dpc_study)
 dpc_host_tool(dpc_study)
 
 # dpc_sim's command line, a library of its own so that the tests parse with it too.
-add_library(dpc_sim_cli STATIC dpc_sim/cli.cpp)
+add_library(dpc_sim_cli STATIC dpc_sim/cli.cpp dpc_sim/rejection.cpp)
 target_include_directories(dpc_sim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dpc_sim)
 target_link_libraries(dpc_sim_cli PUBLIC dpc_study)
 dpc_set_warnings(dpc_sim_cli)
@@ -50,7 +50,7 @@ target_include_directories(dpc_parallel INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/pa
 target_link_libraries(dpc_parallel INTERFACE Threads::Threads)
 
 # The Monte Carlo campaign (dpc_campaign): perturbed plants, every controller, shards.
-add_library(dpc_campaign_lib STATIC campaign/campaign.cpp)
+add_library(dpc_campaign_lib STATIC campaign/campaign.cpp campaign/shard_merge.cpp)
 target_include_directories(dpc_campaign_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/campaign)
 target_link_libraries(dpc_campaign_lib PUBLIC dpc_study dpc_parallel)
 dpc_set_warnings(dpc_campaign_lib)

@@ -6,14 +6,14 @@
 
 #include "dpc/paper_config.hpp"
 #include "sim/study.hpp"
+#include "sim/units.hpp"
 
 namespace dpc::sim {
 
 /// Into r: x_d(k) = [p_d; dp_d/dt], p_d = [5 sin(pi f t), 10 sin(2 pi f t), 10] deg, f = 1/20 Hz.
 template <typename Scalar>
 void paper_reference(ReferenceSignals<Scalar> &r) {
-    const Scalar pi = Scalar(3.14159265358979323846);
-    const Scalar deg = pi / Scalar(180);
+    const Scalar deg = Scalar(kPi) / Scalar(180);
     const Scalar f_Hz = Scalar(1) / Scalar(20);
     r = ReferenceSignals<Scalar>{};
     SignalTerm<Scalar> roll, pitch, yaw;

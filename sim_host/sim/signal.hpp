@@ -12,6 +12,7 @@
 #pragma once
 
 #include "sim/portable_trig.hpp"
+#include "sim/units.hpp"
 
 namespace dpc::sim {
 
@@ -111,7 +112,7 @@ private:
 
     /// sum of the terms at time t = sample * T; `derivative` gives d/dt instead.
     Scalar sum(Scalar t, Scalar sample, Scalar T, bool derivative) const {
-        const Scalar pi = Scalar(3.14159265358979323846);
+        const Scalar pi = Scalar(kPi);
         Scalar total = Scalar(0);
         for (int i = 0; i < term_count_; ++i) {
             const Term &u = terms_[i];

@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "dpc/dpc.h"
+#include "dpc/mode.hpp"
 #include "fc_loop.h"
 #include "hal/fmt.h"
 #include "hal/hal.h"
@@ -55,7 +56,7 @@ struct Scenario {
 bool parse_valued(const char *name, const char *value, Scenario &s) {
     if (std::strcmp(name, "--mode") == 0) {
         s.mode = -1;
-        for (int m = 0; m <= 4; ++m)
+        for (int m = 0; dpc::is_valid_mode(m); ++m)
             if (std::strcmp(value, dpc_mode_str(static_cast<dpc_mode_t>(m))) == 0) s.mode = m;
         return s.mode >= 0;
     }

@@ -17,6 +17,7 @@
 #include "sim/plant/discrete_plant.hpp"
 #include "dpc/controller.hpp"
 #include "dpc/dpc.h"
+#include "dpc/mode.hpp"
 #include "exact_count.h"
 #include "hal/fmt.h"
 #include "hal/hal.h"
@@ -363,7 +364,7 @@ int main() {
     log_sizeof<250>();
     log_sizeof<300>();
     bench_stack();
-    for (int m = 0; m <= 4; ++m) bench_mode(static_cast<dpc_mode_t>(m));
+    for (int m = 0; dpc::is_valid_mode(m); ++m) bench_mode(static_cast<dpc_mode_t>(m));
     bench_baseline("dpc-c-api", g_capi_live, g_capi_saved);
     bench_baseline("core-order2", g_core_live, g_core_saved);
     bench_baseline("naive", g_naive_live, g_naive_saved);

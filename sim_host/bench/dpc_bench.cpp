@@ -20,7 +20,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,6 +29,7 @@
 #include "dpc/controller.hpp"
 #include "dpc/direct_horizon.hpp"
 #include "dpc/dpc.h"
+#include "sim/mode_names.hpp"
 #include "sim/paper_study.hpp"
 #include "sim/plant/discrete_plant.hpp"
 #include "sim/study_controller.hpp"
@@ -131,9 +131,14 @@ struct Core final : Impl {
 
 std::string horizon_impl_name(const char *form, int h) { return std::string(form) + "-h" + std::to_string(h); }
 
+/// "dpc-<mode>": the C API in that mode.
+bool dpc_impl_mode(const std::string &name, Mode &mode) {
+    return name.rfind("dpc-", 0) == 0 && dpc::sim::mode_from_name(name.substr(4), mode);
+}
+
 std::unique_ptr<Impl> make(const std::string &name) {
-    for (int m = 0; m <= 4; ++m)
-        if (name == std::string("dpc-") + dpc::mode_name(static_cast<Mode>(m))) return std::make_unique<CApi>(static_cast<Mode>(m));
+    Mode mode;
+    if (dpc_impl_mode(name, mode)) return std::make_unique<CApi>(mode);
     for (const int h : kHorizonDelays) {
         if (name == horizon_impl_name("constant-time", h)) return std::make_unique<Core<dpc::ConstantTimeHorizon>>(h);
         if (name == horizon_impl_name("direct", h)) return std::make_unique<Core<dpc::DirectHorizon>>(h);
@@ -145,9 +150,9 @@ std::unique_ptr<Impl> make(const std::string &name) {
 }
 
 Mode mode_of(const std::string &name) {
-    for (int m = 0; m <= 4; ++m)
-        if (name == std::string("dpc-") + dpc::mode_name(static_cast<Mode>(m))) return static_cast<Mode>(m);
-    return Mode::Proposed;  // the baselines implement the proposed controller
+    Mode mode = Mode::Proposed;  // the baselines implement the proposed controller
+    dpc_impl_mode(name, mode);
+    return mode;
 }
 
 double percentile(std::vector<double> v, double q) {
@@ -220,20 +225,23 @@ Timing time_impl(Impl &impl, const Inputs &in, int passes, int batch) {
 }
 
 int timing(long steps, int passes, int batch) {
-    const char *impls[] = {"dpc-proposed", "dpc-dob-hold", "dpc-corrected", "dpc-classic", "dpc-none",
-                           "naive",        "dynamic-double", "dynamic-float"};
-    Inputs by_mode[5];
-    for (int m = 0; m <= 4; ++m) by_mode[m] = record(static_cast<Mode>(m), steps);
+    std::vector<std::string> impls;
+    std::vector<Inputs> by_mode;  // indexed by the mode's value
+    for (Mode m : dpc::sim::all_modes()) {
+        impls.push_back(std::string("dpc-") + dpc::mode_name(m));
+        by_mode.push_back(record(m, steps));
+    }
+    for (const char *baseline : {"naive", "dynamic-double", "dynamic-float"}) impls.emplace_back(baseline);
     CApi reference(Mode::Proposed);
     std::printf("{\n  \"steps\": %ld, \"passes\": %d, \"batch\": %d,\n  \"implementations\": {\n", steps, passes, batch);
     // Interleave the implementations round-robin so that machine noise hits all alike.
     std::vector<std::unique_ptr<Impl>> runners;
-    for (const char *name : impls) runners.push_back(make(name));
+    for (const std::string &name : impls) runners.push_back(make(name));
     std::vector<std::vector<Timing>> rounds(runners.size());
     const int rounds_n = 5;
     for (int round = 0; round < rounds_n; ++round)
         for (size_t i = 0; i < runners.size(); ++i)
-            rounds[i].push_back(time_impl(*runners[i], by_mode[static_cast<int>(mode_of(impls[i]))], passes, batch));
+            rounds[i].push_back(time_impl(*runners[i], by_mode[static_cast<size_t>(mode_of(impls[i]))], passes, batch));
     for (size_t i = 0; i < runners.size(); ++i) {
         std::vector<double> p50, p99, mean;
         for (const Timing &t : rounds[i]) {
@@ -241,11 +249,11 @@ int timing(long steps, int passes, int batch) {
             p99.push_back(t.p99_ns);
             mean.push_back(t.mean_ns);
         }
-        const bool baseline = std::strncmp(impls[i], "dpc-", 4) != 0;
+        const bool baseline = impls[i].rfind("dpc-", 0) != 0;
         const double agree = baseline ? disagreement(*runners[i], reference, steps) : 0.0;
         std::printf("    \"%s\": {\"ns_p50\": %.2f, \"ns_p99\": %.2f, \"ns_mean\": %.2f, \"batches_per_round\": %zu, "
                     "\"rounds\": %d, \"max_rel_u_difference_vs_dpc\": %.3g}%s\n",
-                    impls[i], percentile(p50, 0.5), percentile(p99, 0.5), percentile(mean, 0.5), rounds[i][0].batches,
+                    impls[i].c_str(), percentile(p50, 0.5), percentile(p99, 0.5), percentile(mean, 0.5), rounds[i][0].batches,
                     rounds_n, agree, i + 1 < runners.size() ? "," : "");
     }
     std::printf("  }\n}\n");

@@ -19,7 +19,6 @@ namespace dpc::sim {
 
 namespace {
 
-constexpr double kRadToDeg = 57.295779513082320876798;
 constexpr std::uint64_t kDrawStream = 0, kNoiseStream = 1;
 
 /// U(lo, hi) from one uniform in [0, 1): lo + (hi - lo) u, two roundings, the same everywhere.
@@ -62,15 +61,6 @@ bool parse_field(const std::string &s, double &v) {
     errno = 0;
     v = std::strtod(s.c_str(), &end);
     return !s.empty() && errno == 0 && end == s.c_str() + s.size();
-}
-
-bool mode_from(const std::string &name, Mode &m) {
-    for (int i = 0; i <= 4; ++i)
-        if (name == mode_name(static_cast<Mode>(i))) {
-            m = static_cast<Mode>(i);
-            return true;
-        }
-    return false;
 }
 
 }  // namespace
@@ -129,7 +119,7 @@ RunRecord fly(const CampaignSpec &spec, const RunDraw &draw, Mode mode) {
     RunRecord rec;
     rec.draw = draw;
     rec.mode = mode;
-    const long last_from = static_cast<long>(std::ceil(0.4 * static_cast<double>(s.steps)));
+    const long last_from = evaluation_window_start(s.steps);
     std::array<double, 3> sum_sq{};
     long last_samples = 0;
     bool bounded = true;
@@ -138,7 +128,7 @@ RunRecord fly(const CampaignSpec &spec, const RunDraw &draw, Mode mode) {
         if (!bounded) return false;
         if (row.k >= last_from) {
             for (size_t a = 0; a < 3; ++a) {
-                const double e = (row.x[a] - row.x_d[a]) * kRadToDeg;
+                const double e = (row.x[a] - row.x_d[a]) * kDegPerRad;
                 sum_sq[a] += e * e;
             }
             ++last_samples;
@@ -260,7 +250,7 @@ std::string read_runs_csv(const std::string &path, std::string &header, std::vec
         double v[15] = {};
         for (size_t i : {0, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14})
             if (i != 10 && !parse_field(f[i], v[i])) return at("field " + std::to_string(i + 1) + ": not a number: '" + f[i] + "'");
-        if (!mode_from(f[1], r.mode)) return at("unknown mode '" + f[1] + "'");
+        if (!mode_from_name(f[1], r.mode)) return at("unknown mode '" + f[1] + "'");
         char *end = nullptr;
         r.draw.noise_seed = std::strtoull(f[10].c_str(), &end, 10);
         if (f[10].empty() || *end != '\0') return at("field 11: not a seed: '" + f[10] + "'");
@@ -295,7 +285,7 @@ bool write_campaign_tables(const CampaignSpec &spec, const std::vector<ModeSumma
                      "U(%g, %g), mass U(%g, %g) kg, true delay h %+d..%+d samples, noise %.3g deg and %.3g deg/s.\n\n",
                  spec.runs, static_cast<unsigned long long>(spec.seed), 1 - spec.inertia_spread, 1 + spec.inertia_spread,
                  spec.mass_min_kg, spec.mass_max_kg, -spec.delay_error_max, spec.delay_error_max,
-                 spec.noise_angle_rad * kRadToDeg, spec.noise_rate_rad_s * kRadToDeg);
+                 spec.noise_angle_rad * kDegPerRad, spec.noise_rate_rad_s * kDegPerRad);
     std::fprintf(md, "| controller | bounded | median RMS phi | theta | psi | p95 RMS phi | theta | psi |");
     std::fprintf(csv, "controller,runs,bounded_fraction,median_rms_phi_deg,median_rms_theta_deg,median_rms_psi_deg,"
                       "p95_rms_phi_deg,p95_rms_theta_deg,p95_rms_psi_deg");
@@ -339,7 +329,7 @@ bool write_campaign_tables(const CampaignSpec &spec, const std::vector<ModeSumma
     }
     std::fprintf(js, "\n  }\n}\n");
     std::fprintf(md, "\nRMS: last 60 %% of each run, deg, on the true state; an unbounded run (an angle reaching "
-                     "90 deg) counts as infinite.\n");
+                     "%g deg) counts as infinite.\n", spec.bound_rad * kDegPerRad);
     bool good = true;
     for (std::FILE *f : {md, csv, js}) {
         good &= std::ferror(f) == 0;

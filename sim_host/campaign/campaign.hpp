@@ -1,7 +1,7 @@
 // A Monte Carlo campaign: N closed loops of a study, each on a plant drawn around the
-// study's own (inertias, S and gamma within +-20 %, mass uniform in 8..15 kg, true delay
-// h + {-2..+2} samples) with measurement noise, every controller mode flown on the same
-// draws. Run i's numbers come from its own substreams of the campaign seed
+// study's own (inertias, S and gamma within +-20 %, mass and true delay uniform over the
+// robustness envelope, sim/robustness_envelope.hpp) with measurement noise, every
+// controller mode flown on the same draws. Run i's numbers come from its own substreams of the campaign seed
 // (measurement_noise.hpp), so a run is the same whatever thread, order or shard runs it.
 // Host only.
 #pragma once
@@ -13,24 +13,29 @@
 #include <vector>
 
 #include "dpc/mode.hpp"
+#include "sim/evaluation.hpp"
+#include "sim/mode_names.hpp"
+#include "sim/robustness_envelope.hpp"
 #include "simulation.hpp"
 #include "study_file.hpp"
 
 namespace dpc::sim {
 
-/// What a campaign draws and how it runs. The defaults are issue 8's campaign.
+/// What a campaign draws and how it runs. The defaults are the campaign dpc_campaign runs
+/// unless told otherwise: every mode, the robustness envelope, 1000 runs.
 struct CampaignSpec {
     LoadedStudy base;                       ///< the study each run perturbs (controller, reference, ...)
     long runs = 1000;                       ///< N
     std::uint64_t seed = 1;                 ///< the campaign seed
-    std::vector<Mode> modes{Mode::Proposed, Mode::DobHold, Mode::Corrected, Mode::Classic, Mode::None};
+    std::vector<Mode> modes = all_modes();
     double inertia_spread = 0.2;            ///< [-] Ixx, Iyy, Izz, Ixz each times U(1 - s, 1 + s)
     double rotor_spread = 0.2;              ///< [-] S_beta and gamma_beta each times U(1 - s, 1 + s)
-    double mass_min_kg = 8, mass_max_kg = 15;  ///< [kg] uniform
-    int delay_error_max = 2;                ///< [samples] true delay h + U{-e..+e}
-    double noise_angle_rad = 0.1 * 3.14159265358979323846 / 180;  ///< 0.1 deg
-    double noise_rate_rad_s = 0.5 * 3.14159265358979323846 / 180;  ///< 0.5 deg/s
-    double bound_rad = 90 * 3.14159265358979323846 / 180;        ///< a run stays bounded below 90 deg
+    double mass_min_kg = RobustnessEnvelope::mass_min_kg;  ///< [kg] uniform
+    double mass_max_kg = RobustnessEnvelope::mass_max_kg;  ///< [kg]
+    int delay_error_max = RobustnessEnvelope::delay_error_max;  ///< [samples] true delay h + U{-e..+e}
+    double noise_angle_rad = 0.1 * kRadPerDeg;    ///< 0.1 deg
+    double noise_rate_rad_s = 0.5 * kRadPerDeg;   ///< 0.5 deg/s
+    double bound_rad = kBoundedAngleDeg * kRadPerDeg;  ///< a run is bounded while every angle stays below
     Precision precision = Precision::Float;
     std::string study_id;                   ///< names the base study in runs.csv (study_fingerprint)
 };
@@ -54,7 +59,7 @@ struct RunRecord {
     RunDraw draw;
     Mode mode = Mode::Proposed;
     bool bounded = false;                 ///< every angle stayed below the bound
-    std::array<double, 3> last60_rms_deg{};  ///< last-60 % RMS tracking error per axis (inf if unbounded)
+    std::array<double, 3> last60_rms_deg{};  ///< RMS tracking error over the evaluation window per axis (inf if unbounded)
 };
 
 /// The draws of run i of the campaign (a pure function of the seed and i).
@@ -75,7 +80,7 @@ std::vector<RunRecord> run_campaign(const CampaignSpec &spec, long first, long l
                                     const CampaignProgress &progress = {});
 
 /// Per mode: the bounded fraction, its split by delay error, and the median and 95th
-/// percentile of the last-60 % RMS per axis (an unbounded run counts as infinite).
+/// percentile of the evaluation window's RMS per axis (an unbounded run counts as infinite).
 struct ModeSummary {
     Mode mode = Mode::Proposed;
     long runs = 0;

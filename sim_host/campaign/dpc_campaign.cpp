@@ -27,14 +27,8 @@ namespace {
 constexpr int kExitWriteFailed = 1;
 constexpr int kExitUsage = 2;
 
-const char *const kUsage =
-    "usage: dpc_campaign [--config STUDY.json] [--runs N] [--seed S] [--steps N] [--threads T]\n"
-    "                    [--shard I/N] [--precision float|double] [--no-plots] --out DIR\n"
-    "       dpc_campaign merge [--no-plots] --out DIR SHARD_DIR...\n"
-    "\n"
-    "Flies N closed loops of the study (default: the paper study) on plants drawn around the\n"
-    "study's: Ixx, Iyy, Izz, Ixz, S and gamma each times U(0.8, 1.2), mass U(8, 15) kg, true\n"
-    "delay h + U{-2..+2} samples, measurement noise 0.1 deg and 0.5 deg/s. Every controller\n"
+/// The help text after the draws.
+const char *const kUsageRest =
     "mode flies the same draws. Run i draws from its own substreams of the seed, so the\n"
     "results do not depend on threads, order or shards.\n"
     "\n"
@@ -55,6 +49,24 @@ const char *const kUsage =
     "  --no-plots      skip the figure\n"
     "\n"
     "Exit status: 0 done, 1 could not write, 2 bad command line, study or shard set.\n";
+
+/// The help text; the draws it states are CampaignSpec's defaults.
+std::string usage() {
+    const CampaignSpec d;
+    char draws[400];
+    std::snprintf(draws, sizeof draws,
+                  "study's: Ixx, Iyy, Izz, Ixz, S and gamma each times U(%g, %g), mass U(%g, %g) kg, true\n"
+                  "delay h + U{%+d..%+d} samples, measurement noise %g deg and %g deg/s. Every controller\n",
+                  1 - d.inertia_spread, 1 + d.inertia_spread, d.mass_min_kg, d.mass_max_kg, -d.delay_error_max,
+                  d.delay_error_max, d.noise_angle_rad * kDegPerRad, d.noise_rate_rad_s * kDegPerRad);
+    return std::string(
+               "usage: dpc_campaign [--config STUDY.json] [--runs N] [--seed S] [--steps N] [--threads T]\n"
+               "                    [--shard I/N] [--precision float|double] [--no-plots] --out DIR\n"
+               "       dpc_campaign merge [--no-plots] --out DIR SHARD_DIR...\n"
+               "\n"
+               "Flies N closed loops of the study (default: the paper study) on plants drawn around the\n") +
+           draws + kUsageRest;
+}
 
 bool parse_long(const std::string &s, long lo, long hi, long &v) {
     if (s.empty() || std::isspace(static_cast<unsigned char>(s.front()))) return false;
@@ -147,8 +159,8 @@ int merge(const std::vector<std::string> &args) {
     for (const char *m = modes; *m != '\0';) {
         const char *comma = std::strchr(m, ',');
         const std::string name = comma ? std::string(m, comma) : std::string(m);
-        for (int i = 0; i <= 4; ++i)
-            if (name == dpc::mode_name(static_cast<dpc::Mode>(i))) spec.modes.push_back(static_cast<dpc::Mode>(i));
+        dpc::Mode mode;
+        if (mode_from_name(name, mode)) spec.modes.push_back(mode);
         m = comma ? comma + 1 : m + std::strlen(m);
     }
     if (runs_csv_header(spec) != header) {
@@ -194,7 +206,7 @@ int main(int argc, char **argv) {
         long v = 0;
         std::string error;
         if (a == "--help" || a == "-h") {
-            std::fputs(kUsage, stdout);
+            std::fputs(usage().c_str(), stdout);
             return 0;
         } else if (a == "--no-plots") {
             plots = false;

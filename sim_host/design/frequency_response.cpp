@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dpc/disturbance_predictor.hpp"
+#include "sim/units.hpp"
 
 namespace dpc::design {
 
@@ -63,7 +64,7 @@ std::string InputLoopResponse::build(const Design &design, const TruePlant &plan
     return "";
 }
 
-double InputLoopResponse::nyquist_rad_s() const { return M_PI / design_.sample_period_s; }
+double InputLoopResponse::nyquist_rad_s() const { return sim::kPi / design_.sample_period_s; }
 
 Mat3c InputLoopResponse::disturbance_loop(double omega_rad_s) const {
     const Design &d = design_;

@@ -7,9 +7,12 @@
 #include <cmath>
 
 #include "parallel.hpp"
+#include "sim/units.hpp"
 #include "structured_singular_value.hpp"
 
 namespace dpc::design {
+
+using sim::kPi;
 
 namespace {
 
@@ -231,8 +234,8 @@ void take_critical_gain(double lambda_real, double omega, GainMargins &m) {
 
 /// [rad] the phase lag that takes a point of unit modulus at angle `phase` to -1, in [0, 2 pi).
 double lag_to_minus_one(double phase) {
-    const double lag = std::fmod(phase + M_PI, 2 * M_PI);
-    return lag < 0 ? lag + 2 * M_PI : lag;
+    const double lag = std::fmod(phase + kPi, 2 * kPi);
+    return lag < 0 ? lag + 2 * kPi : lag;
 }
 
 LoopAtATime channel_margins(const GridResponse &grid, const Evaluator &at, int channel) {
@@ -245,7 +248,9 @@ LoopAtATime channel_margins(const GridResponse &grid, const Evaluator &at, int c
     for_each_crossing(grid, points, at, kUnitCircle, [&](double w, Complex l) {
         const double phase = std::arg(l);
         m.gain_crossovers_rad_s.push_back(w);
-        const double phase_margin = (M_PI - std::fabs(phase)) * 180 / M_PI;
+        // [deg] as x 180 / pi, not x kDegPerRad: the shipped designs' reports are pinned to
+        // these roundings (the two differ in the last bit)
+        const double phase_margin = (kPi - std::fabs(phase)) * 180 / kPi;
         if (phase_margin < m.phase_margin_deg) m.phase_margin_deg = phase_margin, m.phase_margin_rad_s = w;
         const double delay_ms = 1e3 * lag_to_minus_one(phase) / w;
         if (delay_ms < m.delay_margin_ms) m.delay_margin_ms = delay_ms, m.delay_margin_rad_s = w;
@@ -331,7 +336,7 @@ DiskMargin disk_margin_on(const GridResponse &grid, const Evaluator &at) {
 
 std::vector<double> frequency_grid(double sample_period_s, int delay_steps) {
     std::vector<double> w;
-    const double nyquist = M_PI / sample_period_s;
+    const double nyquist = kPi / sample_period_s;
     const double log_end = std::min(kLogEnd_rad_s, nyquist);
     const int log_points = static_cast<int>(std::ceil(kLogPointsPerDecade * std::log10(log_end / kLowestFrequency_rad_s)));
     for (int i = 0; i < log_points; ++i)
@@ -370,7 +375,7 @@ Mat3c input_sensitivity(const Mat3c &L) { return (Mat3c::Identity() + L).inverse
 void disk_factors(double alpha, double &gain_lo, double &gain_hi, double &phase_deg) {
     gain_lo = std::max(0.0, (1 - alpha / 2) / (1 + alpha / 2));
     gain_hi = alpha < 2 ? (1 + alpha / 2) / (1 - alpha / 2) : std::numeric_limits<double>::infinity();
-    phase_deg = 2 * std::atan(alpha / 2) * 180 / M_PI;
+    phase_deg = 2 * std::atan(alpha / 2) * 180 / kPi;  // as the phase margins (see there)
 }
 
 InputMargins input_margins(const InputLoopResponse &response, const GridResponse &grid) {

@@ -9,12 +9,14 @@
 
 #include "closed_loop.hpp"
 #include "margins.hpp"
+#include "sim/robustness_envelope.hpp"
 
 namespace dpc::design {
 
 struct Requirements {
-    double delay_lo = -2, delay_hi = 2;  ///< [samples] relative to h, fractional included
-    double mass_lo_kg = 8, mass_hi_kg = 15;
+    /// [samples] relative to h, fractional included; by default the robustness envelope's
+    double delay_lo = -sim::RobustnessEnvelope::delay_error_max, delay_hi = sim::RobustnessEnvelope::delay_error_max;
+    double mass_lo_kg = sim::RobustnessEnvelope::mass_min_kg, mass_hi_kg = sim::RobustnessEnvelope::mass_max_kg;
     double gain_lo = 0.5, gain_hi = 2;
     bool feedforward_too = false;  ///< also better than the comparison with feedforward
     /// [-] damping: the slowest mode's spectral radius at most this at every check point

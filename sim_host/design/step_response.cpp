@@ -4,12 +4,11 @@
 #include <cmath>
 
 #include "design_run.hpp"
+#include "sim/evaluation.hpp"
 
 namespace dpc::design {
 
-namespace {
-constexpr double kRadToDeg = 57.295779513082320876798;
-}
+using sim::kDegPerRad;
 
 StepMetrics step_metrics(const std::vector<double> &t_s, const std::vector<std::array<double, 3>> &angle_deg, int axis) {
     StepMetrics m;
@@ -38,7 +37,7 @@ StepTrace step_response(const Design &design, const TruePlant &plant, int axis) 
     sim::ReferenceSignals<double> signals;
     sim::SignalTerm<double> step;
     step.kind = sim::TermKind::Step;
-    step.value = kStepSize_deg / kRadToDeg;
+    step.value = kStepSize_deg / kDegPerRad;
     step.time_s = kStepTime_s;
     signals.angle[axis].add(step);
     const sim::Reference<double> reference(signals, design.sample_period_s);
@@ -48,8 +47,9 @@ StepTrace step_response(const Design &design, const TruePlant &plant, int axis) 
     bool left = false;
     const bool ran = run_design(design, plant, reference, none, steps, false, [&](long k, const VecX &x, const VecX &) {
         std::array<double, 3> deg{};
-        for (int a = 0; a < 3; ++a) deg[static_cast<size_t>(a)] = x(a) * kRadToDeg;
-        left = left || !(std::fabs(deg[0]) <= 180 && std::fabs(deg[1]) <= 180 && std::fabs(deg[2]) <= 180);
+        for (int a = 0; a < 3; ++a) deg[static_cast<size_t>(a)] = x(a) * kDegPerRad;
+        left = left || sim::past_divergence_limit(deg[0]) || sim::past_divergence_limit(deg[1]) ||
+               sim::past_divergence_limit(deg[2]);
         trace.t_s.push_back(static_cast<double>(k) * design.sample_period_s);
         trace.angle_deg.push_back(deg);
         return !left;

@@ -28,7 +28,7 @@ struct StepMetrics {
     double overshoot_pct = 0;
     double settling_time_s = std::numeric_limits<double>::infinity();
     double coupling_deg = 0;
-    bool diverged = false;  ///< the run failed or left 180 deg
+    bool diverged = false;  ///< the run failed or an angle passed the divergence limit (sim/evaluation.hpp)
 };
 
 /// The stepped axis's angle and the others, sampled: the trace behind the metrics.

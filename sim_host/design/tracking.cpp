@@ -4,29 +4,26 @@
 #include <vector>
 
 #include "design_run.hpp"
+#include "sim/evaluation.hpp"
 #include "sim/paper_study.hpp"
 
 namespace dpc::design {
 
 namespace {
 
-constexpr double kRadToDeg = 57.295779513082320876798;
-
 const sim::Study<double> &paper() {
     static const sim::Study<double> study = sim::paper_study<double>();
     return study;
 }
 
-long window_start(long steps) { return static_cast<long>(std::ceil(0.4 * static_cast<double>(steps))); }
-
 /// The run's error x - x_d [deg] at every sample of the window, to `sink(e)`; false if the
-/// run diverged (failed, or an error above 180 deg).
+/// run diverged (failed, or an error past the divergence limit).
 template <typename Sink>
 bool window_errors(const Design &design, const sim::ReferenceSignals<double> &reference,
                    const sim::DisturbanceSignals<double> &disturbance, bool feedforward, long steps, const Sink &sink) {
     const sim::Reference<double> ref(reference, design.sample_period_s);
     const sim::Disturbance<double> dist(disturbance, design.sample_period_s);
-    const long first = window_start(steps);
+    const long first = sim::evaluation_window_start(steps);
     bool diverged = false;
     const bool ran = run_design(design, nominal_plant(design), ref, dist, steps, feedforward,
                                 [&](long k, const VecX &x, const VecX &x_d) {
@@ -34,8 +31,8 @@ bool window_errors(const Design &design, const sim::ReferenceSignals<double> &re
                                     std::array<double, 3> e{};
                                     for (size_t a = 0; a < 3; ++a) {
                                         const Eigen::Index i = static_cast<Eigen::Index>(a);
-                                        e[a] = (x(i) - x_d(i)) * kRadToDeg;
-                                        if (!(std::fabs(e[a]) <= 180)) diverged = true;
+                                        e[a] = (x(i) - x_d(i)) * sim::kDegPerRad;
+                                        if (sim::past_divergence_limit(e[a])) diverged = true;
                                     }
                                     sink(e);
                                     return !diverged;
@@ -81,7 +78,7 @@ Tracking paper_scenario_tracking(const Design &design, bool feedforward, long st
         t.diverged = true;
         return t;
     }
-    const long first = window_start(steps);
+    const long first = sim::evaluation_window_start(steps);
     for (size_t a = 0; a < 3; ++a) t.rms_deg[a] = std::sqrt(sum_sq[a] / static_cast<double>(steps - first));
     return t;
 }

@@ -1,7 +1,8 @@
-// The tracking measure of the design search: the last-60 % RMS of x(k) - x_d(k) per axis,
-// in degrees, of the paper scenario (MODEL.md section 5) run with the real core controller
-// in double against the discrete plant of the model (design_run.hpp), with the paper's
-// reference and disturbance, with or without reference feedforward.
+// The tracking measure of the design search: the RMS of x(k) - x_d(k) per axis, in degrees,
+// over the evaluation window (sim/evaluation.hpp, the study's and the campaign's too), of
+// the paper scenario (MODEL.md section 5) run with the real core controller in double
+// against the discrete plant of the model (design_run.hpp), with the paper's reference and
+// disturbance, with or without reference feedforward.
 //
 // And the same error split by superposition, which explains what feedforward does to a
 // design: without saturation the loop is linear, so e = e_ref + e_dist, with e_ref the run
@@ -19,8 +20,8 @@
 namespace dpc::design {
 
 struct Tracking {
-    std::array<double, 3> rms_deg{};  ///< [deg] phi, theta, psi over k >= 0.4 steps
-    bool diverged = false;            ///< a rejected step, a non-finite state or an error above 180 deg
+    std::array<double, 3> rms_deg{};  ///< [deg] phi, theta, psi over the evaluation window
+    bool diverged = false;            ///< a rejected step, a non-finite state or an error past the divergence limit
 };
 
 Tracking paper_scenario_tracking(const Design &design, bool feedforward, long steps = 10000);

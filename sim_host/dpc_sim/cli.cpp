@@ -8,13 +8,19 @@
 #include <functional>
 #include <optional>
 
+#include "sim/evaluation.hpp"
+#include "sim/mode_names.hpp"
 #include "sim/paper_study.hpp"
 
 namespace dpc::sim {
 
-const char *const kUsage =
+namespace {
+
+/// The help text up to the mode list of --controller, and after it.
+const char *const kUsageHead =
     "usage: dpc_sim [--config FILE.json] [study flags] [--precision float|double] --out DIR\n"
     "       dpc_sim --compare [same options, no --controller] --out DIR\n"
+    "       dpc_sim --list-modes\n"
     "\n"
     "Runs a study: by default the paper's Sec. IV scenario (T = 0.01 s, h = 30, 100 s), or\n"
     "the scenario file given by --config, with the study flags below overriding its fields.\n"
@@ -25,7 +31,9 @@ const char *const kUsage =
     "\n"
     "  --config FILE      study file (JSON, see README \"Scenario files\"); read first, the\n"
     "                     other flags override it wherever they stand\n"
-    "  --controller C     controller mode: proposed, dob-hold, corrected, classic, none\n"
+    "  --controller C     controller mode: ";
+const char *const kUsageTail =
+    "\n"
     "  --steps N          samples to simulate, 1..1000000 (the run is kept in memory)\n"
     "  --precision P      float: the C API (libdpc); double: the C++ core (default float)\n"
     "  --feedforward      add u_ff(k+h) = B^+ (x_d(k+h+1) - A x_d(k+h))\n"
@@ -53,6 +61,7 @@ const char *const kUsage =
     "                     hold: the last measurement repeated to dpc_step (the naive way)\n"
     "  --no-plots         --compare without the figures\n"
     "  --out DIR          output directory (created if missing)\n"
+    "  --list-modes       print the controller modes, one per line, and exit\n"
     "  --help             this text\n"
     "\n"
     "Flags apply in this order, whatever their position: --config; then the flags that set\n"
@@ -61,8 +70,6 @@ const char *const kUsage =
     "\n"
     "Exit status: 0 done, 1 could not write the results or plot, 2 bad command line, study\n"
     "file or configuration.\n";
-
-namespace {
 
 /// strtod and strtol skip leading white space; a value with white space on either side is
 /// rejected on both sides alike.
@@ -86,18 +93,6 @@ bool parse_long(const std::string &s, long lo, long hi, long &v) {
     return errno == 0 && end == s.c_str() + s.size() && v >= lo && v <= hi;
 }
 
-bool parse_mode(const std::string &s, Mode &m) {
-    for (int i = 0; i <= 4; ++i) {
-        if (s == mode_name(static_cast<Mode>(i))) {
-            m = static_cast<Mode>(i);
-            return true;
-        }
-    }
-    return false;
-}
-
-constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
-
 /// "K:G[,K:G...]" into gaps.
 bool parse_gaps(const std::string &text, MeasurementSettings<double> &gaps) {
     gaps.gap_count = 0;
@@ -119,7 +114,7 @@ bool parse_gaps(const std::string &text, MeasurementSettings<double> &gaps) {
     return false;
 }
 
-/// The study flags, applied in their groups' order (see kUsage).
+/// The study flags, applied in their groups' order (see usage()).
 enum class Group { ModelAndPlant, PlantOnly, Controller, Measurement };
 struct Override {
     Group group;
@@ -127,6 +122,8 @@ struct Override {
 };
 
 }  // namespace
+
+std::string usage() { return kUsageHead + mode_list() + kUsageTail; }
 
 std::string parse_cli(const std::vector<std::string> &args, CliOptions &out) {
     bool have_controller = false;
@@ -145,6 +142,8 @@ std::string parse_cli(const std::vector<std::string> &args, CliOptions &out) {
         long integer = 0;
         if (flag == "--help" || flag == "-h") {
             out.help = true;
+        } else if (flag == "--list-modes") {
+            out.list_modes = true;
         } else if (flag == "--compare") {
             out.compare = true;
         } else if (flag == "--no-plots") {
@@ -157,8 +156,7 @@ std::string parse_cli(const std::vector<std::string> &args, CliOptions &out) {
             later(Group::Controller, [](Study<double> &s) { s.controller.feedforward = true; });
         } else if (flag == "--controller") {
             Mode m;
-            if (!value(v) || !parse_mode(v, m))
-                return "--controller needs one of proposed, dob-hold, corrected, classic, none";
+            if (!value(v) || !mode_from_name(v, m)) return "--controller needs one of " + mode_list();
             have_controller = true;
             later(Group::Controller, [m](Study<double> &s) { s.controller.mode = m; });
         } else if (flag == "--steps") {
@@ -248,7 +246,7 @@ std::string parse_cli(const std::vector<std::string> &args, CliOptions &out) {
             return "unknown argument '" + flag + "' (see --help)";
         }
     }
-    if (out.help) return "";
+    if (out.help || out.list_modes) return "";
     if (out.compare && have_controller) return "--compare runs every controller; drop --controller";
     if (out.out_dir.empty()) return "--out DIR is required (see --help)";
     out.study = LoadedStudy{paper_study<double>(), {}, "", ""};

@@ -17,11 +17,13 @@ struct CliOptions {
     bool compare = false;
     bool plots = true;
     bool help = false;
+    bool list_modes = false;  ///< --list-modes: the mode names, one per line (for scripts)
 };
 
 /// Returns an empty string on success, else the error message (one line).
 std::string parse_cli(const std::vector<std::string> &args, CliOptions &out);
 
-extern const char *const kUsage;
+/// The --help text.
+std::string usage();
 
 }  // namespace dpc::sim

@@ -9,6 +9,7 @@
 #include "cli.hpp"
 #include "plot_script.hpp"
 #include "report.hpp"
+#include "sim/mode_names.hpp"
 #include "simulation.hpp"
 #include "study_file.hpp"
 
@@ -81,7 +82,11 @@ int run(int argc, char **argv) {
         return kExitUsage;
     }
     if (cli.help) {
-        std::fputs(kUsage, stdout);
+        std::fputs(usage().c_str(), stdout);
+        return 0;
+    }
+    if (cli.list_modes) {
+        for (const std::string &name : mode_names()) std::printf("%s\n", name.c_str());
         return 0;
     }
     const fs::path out = cli.out_dir;
@@ -90,8 +95,7 @@ int run(int argc, char **argv) {
         return run_one(cli.study, cli.precision, out, m);
     }
     std::vector<ComparisonEntry> entries;
-    for (dpc::Mode mode : {dpc::Mode::Proposed, dpc::Mode::DobHold, dpc::Mode::Corrected, dpc::Mode::Classic,
-                           dpc::Mode::None}) {
+    for (dpc::Mode mode : all_modes()) {
         LoadedStudy s = cli.study;
         s.study.controller.mode = mode;
         ComparisonEntry e{dpc::mode_name(mode), {}};

@@ -5,12 +5,11 @@
 #include <cstdio>
 #include <memory>
 
+#include "sim/evaluation.hpp"
+
 namespace dpc::sim {
 
 namespace {
-
-constexpr double kRadToDeg = 57.295779513082320876798;  // 180 / pi
-constexpr double kDivergedDeg = 180.0;
 
 TrackingMetrics metrics_over(const std::vector<Sample> &samples, long first_k) {
     TrackingMetrics m;
@@ -19,7 +18,7 @@ TrackingMetrics metrics_over(const std::vector<Sample> &samples, long first_k) {
         if (s.k < first_k) continue;
         ++m.samples;
         for (size_t a = 0; a < 3; ++a) {
-            const double e = (s.x[a] - s.x_d[a]) * kRadToDeg;
+            const double e = (s.x[a] - s.x_d[a]) * kDegPerRad;
             sum_sq[a] += e * e;
             m.max_deg[a] = std::fmax(m.max_deg[a], std::fabs(e));
         }
@@ -96,9 +95,9 @@ std::string json_number(double v) {
 RunMetrics compute_metrics(const SimResult &r) {
     RunMetrics m;
     m.whole = metrics_over(r.samples, 0);
-    m.last = metrics_over(r.samples, static_cast<long>(std::ceil(0.4 * static_cast<double>(r.study.steps))));
+    m.last = metrics_over(r.samples, evaluation_window_start(r.study.steps));
     m.diverged = r.stopped_at >= 0;
-    for (double e : m.whole.max_deg) m.diverged |= !(e <= kDivergedDeg);
+    for (double e : m.whole.max_deg) m.diverged |= past_divergence_limit(e);
     return m;
 }
 

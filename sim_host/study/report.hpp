@@ -18,8 +18,8 @@ struct TrackingMetrics {
 
 struct RunMetrics {
     TrackingMetrics whole;  ///< all recorded samples
-    TrackingMetrics last;   ///< the last 60 % of the requested run: k >= 0.4 N
-    bool diverged = false;  ///< stopped early, or some |error| above 180 deg
+    TrackingMetrics last;   ///< the evaluation window of the requested run (evaluation.hpp)
+    bool diverged = false;  ///< stopped early, or some |error| past the divergence limit (evaluation.hpp)
 };
 
 RunMetrics compute_metrics(const SimResult &r);

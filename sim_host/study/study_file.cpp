@@ -13,6 +13,7 @@
 
 #include "csv_table.hpp"
 #include "strict_json.hpp"
+#include "sim/mode_names.hpp"
 #include "sim/paper_study.hpp"
 #include "sim/study_controller.hpp"
 #include "simulation.hpp"
@@ -260,7 +261,6 @@ void read_disturbance(const json &j, const std::string &base_dir, LoadedStudy &o
 
 // ----- the whole study -----------------------------------------------------------------
 
-const std::vector<std::string> kModes = {"proposed", "dob-hold", "corrected", "classic", "none"};
 const std::vector<std::string> kDiscretizations = {"euler", "zoh"};
 std::vector<std::string> plant_kind_names() {
     std::vector<std::string> names;
@@ -276,9 +276,7 @@ void read_controller(const json &j, Study<double> &s) {
     Object o(j, "controller");
     ControllerSettings<double> &c = s.controller;
     if (const json *v = o.find("mode")) {
-        const std::string name = one_of(*v, o.key_path("mode"), kModes);
-        for (int m = 0; m <= 4; ++m)
-            if (name == mode_name(static_cast<Mode>(m))) c.mode = static_cast<Mode>(m);
+        mode_from_name(one_of(*v, o.key_path("mode"), mode_names()), c.mode);
     }
     if (const json *v = o.find("K")) c.K = matrix<3, 6>(*v, o.key_path("K"));
     if (const json *v = o.find("L")) c.L = matrix<3, 6>(*v, o.key_path("L"));

@@ -17,8 +17,8 @@
 
 namespace dpc::design {
 
-/// [deg] last-60 % RMS of the file's own study run with the design, per axis, as dpc_sim
-/// computes it (float through libdpc); diverged if the run stopped or grew past 180 deg.
+/// [deg] RMS over the evaluation window of the file's own study run with the design, per
+/// axis, as dpc_sim computes it (float through libdpc, study/report.hpp's metrics).
 struct StudyTracking {
     std::array<double, 3> rms_deg{};
     bool diverged = false;

@@ -5,6 +5,7 @@
 
 #include "dpc/config_check.hpp"
 #include "dpc/disturbance_predictor.hpp"
+#include "design_limits.hpp"
 #include "spectral_radius.hpp"
 
 namespace dpc::design {
@@ -12,8 +13,6 @@ namespace dpc::design {
 namespace {
 
 using Rows = Eigen::MatrixXd;  // linear functions of the columns [s(k); w(k)], one row each
-
-constexpr int kMaxOrder = 16;  // the C API's build range; the design may use any of it
 
 /// Selector rows of a block of the columns.
 Rows select(int columns, int offset, int count) {
@@ -102,7 +101,7 @@ void predictor_stage(const Design &d, const Columns &c, ControllerRows &r) {
     if (d.mode == Mode::DobHold) r.Dhat = r.dhat;
     if (d.mode != Mode::Proposed) return;
     const int terms = d.predictor_order + 1;
-    DisturbancePredictor<double, 3, kMaxOrder> predictor;
+    DisturbancePredictor<double, 3, kDesignMaxOrder> predictor;
     predictor.configure(d.sample_period_s, d.delay_steps, d.predictor_order, d.omega0_rad_s);
     Eigen::MatrixXd Ap = Eigen::MatrixXd::Identity(terms, terms);
     Eigen::VectorXd Bp(terms);
@@ -203,10 +202,10 @@ Rows next_state(const Design &d, const TruePlant &plant, const TrueDelay &delay,
 }  // namespace
 
 std::string check_loop_inputs(const Design &d, const TruePlant &plant) {
-    const Status valid = check_params<65535, kMaxOrder>(d);
+    const Status valid = check_params<kDesignMaxDelay, kDesignMaxOrder>(d);
     if (!ok(valid)) return std::string("design: ") + status_string(valid);
-    if (!std::isfinite(plant.delay_steps) || !(plant.delay_steps >= 0) || plant.delay_steps > 65535)
-        return "true delay must be finite, >= 0 and at most 65535 samples";
+    if (!std::isfinite(plant.delay_steps) || !(plant.delay_steps >= 0) || plant.delay_steps > kDesignMaxDelay)
+        return "true delay must be finite, >= 0 and at most " + std::to_string(kDesignMaxDelay) + " samples";
     if (!all_finite(plant.A) || !all_finite(plant.B) || !all_finite(plant.input_gain))
         return "the true plant's A, B and input gains must be finite";
     return "";

@@ -83,8 +83,8 @@ struct LoopAtInput {
     ClosedLoopLayout layout;
 };
 
-/// The checks every loop model makes: a design the core accepts, a finite plant, a true delay
-/// in 0 .. 65535 samples. "" when they pass, else the reason.
+/// The checks every loop model makes: a design the core accepts within the design range and a
+/// finite plant with a true delay in 0 .. kDesignMaxDelay samples (design_limits.hpp). "" when they pass, else the reason.
 std::string check_loop_inputs(const Design &design, const TruePlant &plant);
 
 /// Builds the one-step matrix. Empty string on success, else why not (a design the core

@@ -9,15 +9,13 @@
 #include <memory>
 
 #include "closed_loop.hpp"
+#include "design_limits.hpp"
 #include "dpc/controller.hpp"
 #include "dpc/feedforward.hpp"
 #include "sim/plant/discrete_plant.hpp"
 #include "sim/study.hpp"
 
 namespace dpc::design {
-
-/// The longest true delay a run takes [samples], and the predictor order it is built for.
-constexpr int kRunCapacity = 256, kRunMaxOrder = 8;
 
 /// Runs `steps` samples from rest: observe(k, x(k), x_d(k)) for each, before the plant
 /// update; observe returning false ends the run. False if the controller or the plant

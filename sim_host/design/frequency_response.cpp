@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <cmath>
 
+#include "design_limits.hpp"
 #include "dpc/disturbance_predictor.hpp"
 #include "sim/units.hpp"
 
@@ -14,8 +15,6 @@ using Complex = std::complex<double>;
 using Mat6c = Eigen::Matrix<Complex, 6, 6>;
 using Mat63c = Eigen::Matrix<Complex, 6, 3>;
 using Mat36c = Eigen::Matrix<Complex, 3, 6>;
-
-constexpr int kMaxOrder = 16;
 
 /// q(z) = 1 + (z - 1) C_p (zI - A_p)^-1 B_p: the predictor's transfer from dhat to Dhat.
 Complex predictor_transfer(Complex z, const Eigen::MatrixXd &A, const Eigen::VectorXd &B, const Eigen::RowVectorXd &C) {
@@ -50,7 +49,7 @@ std::string InputLoopResponse::build(const Design &design, const TruePlant &plan
         A_h_ = (design.A * A_h_).eval();
     }
     const int terms = design.predictor_order + 1;
-    DisturbancePredictor<double, 3, kMaxOrder> predictor;
+    DisturbancePredictor<double, 3, kDesignMaxOrder> predictor;
     predictor.configure(design.sample_period_s, design.delay_steps, design.predictor_order, design.omega0_rad_s);
     predictor_A_ = Eigen::MatrixXd::Identity(terms, terms);
     predictor_B_.resize(terms);

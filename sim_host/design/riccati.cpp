@@ -90,7 +90,7 @@ RiccatiSolution solve_dare_newton(const MatXX &A, const MatXU &B, const MatXX &Q
         bad.error = "Newton's Riccati iteration needs a start gain K0 with A - B K0 Schur";
         return bad;
     }
-    constexpr int N = 6, N2 = N * N;
+    constexpr int N = D::NX, N2 = N * N;  // vec(P) has one entry per element of P
     MatUX K = K0;
     MatXX P = MatXX::Zero();
     double change = INFINITY;

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "closed_loop.hpp"
+#include "design_limits.hpp"
 #include "dpc/config_check.hpp"
 #include "input_margins.hpp"
 #include "observer_design.hpp"
@@ -414,7 +415,7 @@ std::string design_from_choice(const Design &base, const DesignChoice &choice, D
     out.predictor_order = choice.predictor_order;
     out.omega0_rad_s = choice.omega0_rad_s;
     out.filter_pole = choice.filter_pole;
-    const Status s = check_params<65535, 16>(out);
+    const Status s = check_params<kDesignMaxDelay, kDesignMaxOrder>(out);
     return ok(s) ? "" : status_string(s);
 }
 

@@ -43,6 +43,7 @@
 #include <vector>
 
 #include "design_types.hpp"
+#include "dpc/paper_config.hpp"
 #include "margins.hpp"
 #include "requirements.hpp"
 #include "tracking.hpp"
@@ -53,8 +54,8 @@ struct DesignChoice {
     std::array<double, 3> angle_gain_scale{{1, 1, 1}};  ///< [-] factor on row i's angle gains of the base K
     std::array<double, 3> rate_gain_scale{{1, 1, 1}};   ///< [-] factor on row i's rate gains
     std::array<double, 3> observer_eigenvalue{{0.9, 0.9, 0.9}};  ///< mu_i of I - L B
-    double omega0_rad_s = 0.35;
-    int predictor_order = 2;
+    double omega0_rad_s = PaperSettings<double>::omega0_rad_s;  ///< [rad/s] by default the paper's
+    int predictor_order = PaperSettings<double>::predictor_order;
     double filter_pole = 0;
 
     /// Both factors of each row equal: K's rows scaled.

@@ -9,6 +9,7 @@
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
+#include "design_limits.hpp"
 #include "strict_json.hpp"
 
 namespace dpc::design {
@@ -108,7 +109,8 @@ DesignChoice read_choice(const json &j, const std::string &where) {
     c.observer_eigenvalue = triple(o.require("observer_eigenvalues", "the eigenvalues of I - L B, one per axis"),
                                    o.key_path("observer_eigenvalues"), eigenvalue);
     c.omega0_rad_s = positive(o.require("omega0_rad_s", "the predictor pole [rad/s]"), o.key_path("omega0_rad_s"));
-    c.predictor_order = static_cast<int>(integer_in(o.require("predictor_order", "r"), o.key_path("predictor_order"), 0, 16));
+    c.predictor_order = static_cast<int>(
+        integer_in(o.require("predictor_order", "r"), o.key_path("predictor_order"), 0, kDesignMaxOrder));
     c.filter_pole = number_in(o.require("filter_pole", "the robustness filter pole"), o.key_path("filter_pole"), 0, 1,
                               false, true, "a pole in [0, 1)");
     o.finish();

@@ -52,7 +52,7 @@ target_link_libraries(dpc_parallel INTERFACE Threads::Threads)
 # The Monte Carlo campaign (dpc_campaign): perturbed plants, every controller, shards.
 add_library(dpc_campaign_lib STATIC campaign/campaign.cpp)
 target_include_directories(dpc_campaign_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/campaign)
-target_link_libraries(dpc_campaign_lib PUBLIC dpc_study dpc_parallel)
+target_link_libraries(dpc_campaign_lib PUBLIC dpc_study dpc_parallel PRIVATE nlohmann_json::nlohmann_json)
 dpc_set_warnings(dpc_campaign_lib)
 dpc_host_tool(dpc_campaign_lib)
 add_executable(dpc_campaign campaign/dpc_campaign.cpp)

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "parallel.hpp"
@@ -50,7 +51,19 @@ std::string table_number(double v) {
     return buf;
 }
 
-std::string json_value(double v) { return std::isfinite(v) ? number(v) : "null"; }
+/// A number as JSON: null when not finite (an unbounded run's infinite RMS, a delay error without runs).
+nlohmann::ordered_json json_value(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); }
+
+nlohmann::ordered_json json_values(const std::array<double, 3> &v) {
+    return nlohmann::ordered_json::array({json_value(v[0]), json_value(v[1]), json_value(v[2])});
+}
+
+/// "-2", "+0", "+1": a delay error as the tables name it.
+std::string signed_text(int v) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "%+d", v);
+    return buf;
+}
 
 bool parse_field(const std::string &s, double &v) {
     if (s == "inf") {
@@ -298,8 +311,7 @@ bool write_campaign_tables(const CampaignSpec &spec, const std::vector<ModeSumma
     for (size_t i = 0; i < errors.size(); ++i) std::fprintf(md, "---:|");
     std::fprintf(md, "\n");
     std::fprintf(csv, "\n");
-    std::fprintf(js, "{\n  \"runs\": %ld,\n  \"seed\": %llu,\n  \"controllers\": {", spec.runs,
-                 static_cast<unsigned long long>(spec.seed));
+    nlohmann::ordered_json controllers = nlohmann::ordered_json::object();
     for (size_t i = 0; i < summary.size(); ++i) {
         const ModeSummary &m = summary[i];
         std::fprintf(md, "| %s | %.1f %% |", mode_name(m.mode), 100 * m.bounded_fraction);
@@ -317,17 +329,16 @@ bool write_campaign_tables(const CampaignSpec &spec, const std::vector<ModeSumma
         for (double v : m.p95_deg) std::fprintf(csv, ",%s", number(v).c_str());
         for (double v : m.bounded_by_delay) std::fprintf(csv, ",%s", std::isnan(v) ? "" : number(v).c_str());
         std::fprintf(csv, "\n");
-        std::fprintf(js, "%s\n    \"%s\": {\"runs\": %ld, \"bounded_fraction\": %s, \"median_rms_deg\": [%s, %s, %s], "
-                         "\"p95_rms_deg\": [%s, %s, %s], \"bounded_by_delay_error\": {",
-                     i ? "," : "", mode_name(m.mode), m.runs, json_value(m.bounded_fraction).c_str(),
-                     json_value(m.median_deg[0]).c_str(), json_value(m.median_deg[1]).c_str(),
-                     json_value(m.median_deg[2]).c_str(), json_value(m.p95_deg[0]).c_str(),
-                     json_value(m.p95_deg[1]).c_str(), json_value(m.p95_deg[2]).c_str());
-        for (size_t j = 0; j < m.delay_errors.size(); ++j)
-            std::fprintf(js, "%s\"%+d\": %s", j ? ", " : "", m.delay_errors[j], json_value(m.bounded_by_delay[j]).c_str());
-        std::fprintf(js, "}}");
+        nlohmann::ordered_json by_delay = nlohmann::ordered_json::object();
+        for (size_t j = 0; j < m.delay_errors.size(); ++j) by_delay[signed_text(m.delay_errors[j])] = json_value(m.bounded_by_delay[j]);
+        controllers[mode_name(m.mode)] = {{"runs", m.runs},
+                                          {"bounded_fraction", json_value(m.bounded_fraction)},
+                                          {"median_rms_deg", json_values(m.median_deg)},
+                                          {"p95_rms_deg", json_values(m.p95_deg)},
+                                          {"bounded_by_delay_error", by_delay}};
     }
-    std::fprintf(js, "\n  }\n}\n");
+    const nlohmann::ordered_json summary_json = {{"runs", spec.runs}, {"seed", spec.seed}, {"controllers", controllers}};
+    std::fprintf(js, "%s\n", summary_json.dump(2).c_str());
     std::fprintf(md, "\nRMS: last 60 %% of each run, deg, on the true state; an unbounded run (an angle reaching "
                      "%g deg) counts as infinite.\n", spec.bound_rad * kDegPerRad);
     bool good = true;

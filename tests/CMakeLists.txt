@@ -24,6 +24,7 @@ add_executable(dpc_tests
   test_correction_filter.cpp
   test_horizon_constant_time.cpp
   test_split_api.cpp
+  test_mode_names.cpp
   c_api_from_c.c)
 target_include_directories(dpc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(dpc_tests PRIVATE DPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -79,11 +80,12 @@ add_executable(dpc_design_tests
   test_design_search.cpp
   test_design_robust.cpp
   test_design_recommended.cpp
-  test_design_file.cpp)
+  test_design_file.cpp
+  test_evaluation.cpp)
 target_include_directories(dpc_design_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(dpc_design_tests PRIVATE DPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                     DPC_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
-target_link_libraries(dpc_design_tests PRIVATE dpc_designlib dpc_design_tool doctest::doctest)
+target_link_libraries(dpc_design_tests PRIVATE dpc_designlib dpc_design_tool dpc_campaign_lib doctest::doctest)
 dpc_set_warnings(dpc_design_tests)
 add_test(NAME design COMMAND dpc_design_tests)
 

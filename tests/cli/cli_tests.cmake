@@ -10,6 +10,11 @@ endfunction()
 
 dpc_cli_test(unknown_flag 2 --frobnicate --out @OUT@)
 dpc_cli_test(bad_controller 2 --controller pid --out @OUT@)
+set_tests_properties(cli_bad_controller PROPERTIES
+  ENVIRONMENT "EXPECT_STDERR=--controller needs one of proposed, dob-hold, corrected, classic, none")
+# The modes, one per line (each . a newline), for the scripts (robustness_study.py, fingerprint.sh).
+dpc_cli_test(list_modes 0 --list-modes)
+set_tests_properties(cli_list_modes PROPERTIES ENVIRONMENT "EXPECT_STDOUT=^proposed.dob-hold.corrected.classic.none.$")
 dpc_cli_test(bad_steps 2 --steps -5 --out @OUT@)
 dpc_cli_test(missing_out 2 --steps 10)
 dpc_cli_test(order_rejected_by_controller 2 --order 9 --out @OUT@)

@@ -1,7 +1,8 @@
 # Runs EXE with ARGS (@OUT@ replaced by OUT_DIR), then checks the exit status against
 # EXPECTED_RC, that a failure printed exactly one line on stderr, and that the files
 # named in the environment variable EXPECT_FILES (|-separated) exist under OUT_DIR, and
-# that stderr matches the regular expression in EXPECT_STDERR, if set.
+# that stderr and stdout match the regular expressions in EXPECT_STDERR and EXPECT_STDOUT,
+# if set.
 string(REPLACE "@OUT@" "${OUT_DIR}" args "${ARGS}")
 file(REMOVE_RECURSE "${OUT_DIR}")
 execute_process(COMMAND "${EXE}" ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -17,6 +18,9 @@ if(NOT EXPECTED_RC EQUAL 0)
 endif()
 if(DEFINED ENV{EXPECT_STDERR} AND NOT err MATCHES "$ENV{EXPECT_STDERR}")
   message(FATAL_ERROR "stderr does not match '$ENV{EXPECT_STDERR}': '${err}'")
+endif()
+if(DEFINED ENV{EXPECT_STDOUT} AND NOT out MATCHES "$ENV{EXPECT_STDOUT}")
+  message(FATAL_ERROR "stdout does not match '$ENV{EXPECT_STDOUT}': '${out}'")
 endif()
 string(REPLACE "|" ";" expected_files "$ENV{EXPECT_FILES}")
 foreach(f IN LISTS expected_files)

@@ -3,7 +3,8 @@
 // closed loop with the mismatched plant stays bounded, just outside it grows. "Just" is one
 // resolution step inside the reported edge and two beyond it (steps of 0.01 sample, 0.05 kg,
 // 0.005 in gain; for whole delays the last stable offset and the next); the run is long
-// enough for the spectral radius there to show (steps_to_show). Also the issue's claims about the paper design.
+// enough for the spectral radius there to show (steps_to_show). Also the paper design's margins
+// mode by mode.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -74,7 +75,7 @@ TEST_CASE("every margin edge of the paper design holds in simulation of the real
     }
 }
 
-TEST_CASE("the issue's claims about the paper design, as the analysis finds them") {
+TEST_CASE("the paper design's margins mode by mode, as the analysis finds them") {
     const dd::Margins &m = paper_margins();
     REQUIRE(m.error == "");
     const dd::ModeMargins &proposed = m.modes[0], &dob_hold = m.modes[1], &corrected = m.modes[2],

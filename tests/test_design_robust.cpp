@@ -1,6 +1,7 @@
 // The robust design the search found (dpc_design_bench robust, rounded to 5 digits): it
-// meets the targets, by analysis (the exact margins) and by simulation of the real
-// controller at the edges of every requirement, and it tracks the paper scenario better
+// meets robust.json's requirements (stable over true delay h-2..h+2, mass 8..15 kg, input
+// gain 0.5..2), by analysis (the exact margins) and by simulation of the real controller
+// at the edges of every requirement, and it tracks the paper scenario better
 // than `corrected` on every axis.
 #include <doctest/doctest.h>
 

@@ -52,9 +52,9 @@ TEST_CASE("a search on a tiny budget records every design it visits") {
     CHECK(r.reference_plain.rms_deg[2] == doctest::Approx(0.0279).epsilon(2e-3));
     CHECK(r.comparison_plain.rms_deg[0] == doctest::Approx(1.8098).epsilon(3e-4));
     CHECK(r.comparison_plain.rms_deg[1] == doctest::Approx(0.6272).epsilon(3e-4));
-    REQUIRE(r.visited.size() == 4);  // the quick study as a seed, and 3 samples
+    REQUIRE(r.visited.size() == 4);  // the built-in seed, and 3 samples
     CHECK(r.visited[0].stage == "seed");
-    // The seed is the quick study: 0.37 / 0.11 / 0.58 deg, stable for h-2..h+2.
+    // The built-in seed (slow observer, strong filter): 0.37 / 0.11 / 0.58 deg, stable for h-2..h+2.
     CHECK(r.visited[0].plain.rms_deg[0] == doctest::Approx(0.37).epsilon(0.05));
     CHECK(r.visited[0].delay_margin >= 2);
     CHECK(r.spectral_radii > 0);

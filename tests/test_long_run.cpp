@@ -1,4 +1,4 @@
-// Long runs (issue 8, section 5): 10^7 float steps of the periodic paper study (28 h at
+// Long runs: 10^7 float steps of the periodic paper study (28 h at
 // 100 Hz) stay finite and do not drift: the RMS error of the last 10^5 steps is within 5 % of
 // that of steps 10^5 .. 2 10^5; float against double over 10^5 steps; two runs bit-identical.
 // Its own executable (dpc_long_tests), a few seconds in Release.

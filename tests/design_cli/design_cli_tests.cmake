@@ -18,7 +18,8 @@ function(dpc_design_outputs_test name design paper)
 endfunction()
 dpc_design_outputs_test(paper ${DPC_DESIGNS}/paper.json ON)
 dpc_design_outputs_test(lqr ${DPC_DESIGNS}/lqr.json OFF)
-# The shipped robust design meets the issue's targets by the report's exact margins.
+# The shipped robust design is stable over delay h-2..h+2, mass 8..15 kg and input gain 0.5..2
+# by the report's exact margins.
 dpc_design_outputs_test(robust ${DPC_DESIGNS}/robust.json OFF REQUIRED "-2|2|8|15|0.5|2")
 # So does the recommended design, by its own requirements.
 dpc_design_outputs_test(recommended ${DPC_DESIGNS}/recommended.json OFF REQUIRED "-2|2|8|15|0.5|1.7")

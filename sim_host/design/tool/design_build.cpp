@@ -25,7 +25,8 @@ std::string culprit(Status s, const DesignFile &f) {
     }
 }
 
-/// The predictor rule of the issue, r <= h - 2 and 0 < omega0 T < 2, in every mode.
+/// The predictor rule, r <= h - 2 and 0 < omega0 T < 2, checked in every mode (the core checks
+/// the order only in the modes that predict), named by the file key at fault.
 std::string predictor_error(const DesignFile &f, const Design &d) {
     const std::string why = check_predictor(d.predictor_order, d.omega0_rad_s, d.sample_period_s, d.delay_steps);
     if (why.empty()) return "";

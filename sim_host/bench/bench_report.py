@@ -15,7 +15,6 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-MODES = ["proposed", "dob-hold", "corrected", "classic", "none"]
 BOARDS = {"m7": "Cortex-M7 (mps2-an500)", "m4": "Cortex-M4 (mps2-an386)"}
 NX, NU = 6, 3
 
@@ -199,8 +198,7 @@ def main(argv):
             md.append("Self-check of the exact counter: %s. sizeof(dpc_t) = %d B.\n" % ("passed" if t["selfcheck"] else "FAILED", t["sizeof_dpc_t"]))
             md.append("| mode | steps | min | median | max | mean | max/min |")
             md.append("|---|---:|---:|---:|---:|---:|---:|")
-            for m in MODES:
-                s = t["modes"].get(m)
+            for m, s in t["modes"].items():  # the modes the image measured, in its order
                 if s:
                     note = " (%d rejected: float overflow)" % s["rejected"] if s["rejected"] else ""
                     md.append("| %s%s | %d | %d | %d | %d | %.1f | %.4f |" % (m, note, s["accepted"], s["min"], s["median"],
@@ -274,8 +272,9 @@ def main(argv):
         md.append("|---|---:|---:|---:|---:|---:|")
         ref_ns = timing.get("dpc-proposed", {}).get("ns_p50")
         ref_ir = cgi.get("dpc-proposed")
-        for k in ["dpc-proposed", "dpc-dob-hold", "dpc-corrected", "dpc-classic", "dpc-none", "naive", "dynamic-double",
-                  "dynamic-float"]:
+        # dpc in every mode the bench measured ("dpc-<mode>", in its order), then the baselines
+        measured = list(dict.fromkeys(list(timing) + list(cgi)))
+        for k in [k for k in measured if k.startswith("dpc-")] + ["naive", "dynamic-double", "dynamic-float"]:
             t = timing.get(k, {})
             ir = cgi.get(k)
             md.append("| %s | %s | %s | %s | %s | %s |" % (

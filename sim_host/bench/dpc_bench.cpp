@@ -8,6 +8,9 @@
 //       replays N steps of the recorded paper scenario through IMPL (dpc-<mode>, naive,
 //       dynamic-double, dynamic-float, constant-time-hH, direct-hH) and exits: for
 //       instruction counts under callgrind, differenced between two N.
+//   dpc_bench list
+//       the implementations timing measures, one per line (dpc-<mode> for every mode, then
+//       the baselines), for run_bench.sh.
 //   dpc_bench horizons [--steps N] [--passes P] [--batch B]
 //       ns per step of the core (proposed, r = 2) with each horizon form, constant-time
 //       and direct, at h = 30, 300 and 1000 (kHorizonDelays), interleaved in one run; one
@@ -224,14 +227,18 @@ Timing time_impl(Impl &impl, const Inputs &in, int passes, int batch) {
             per_step.size()};
 }
 
-int timing(long steps, int passes, int batch) {
+/// What timing measures and `dpc_bench list` names: dpc in every mode, then the baselines.
+std::vector<std::string> implementations() {
     std::vector<std::string> impls;
-    std::vector<Inputs> by_mode;  // indexed by the mode's value
-    for (Mode m : dpc::sim::all_modes()) {
-        impls.push_back(std::string("dpc-") + dpc::mode_name(m));
-        by_mode.push_back(record(m, steps));
-    }
+    for (Mode m : dpc::sim::all_modes()) impls.push_back(std::string("dpc-") + dpc::mode_name(m));
     for (const char *baseline : {"naive", "dynamic-double", "dynamic-float"}) impls.emplace_back(baseline);
+    return impls;
+}
+
+int timing(long steps, int passes, int batch) {
+    const std::vector<std::string> impls = implementations();
+    std::vector<Inputs> by_mode;  // indexed by the mode's value
+    for (Mode m : dpc::sim::all_modes()) by_mode.push_back(record(m, steps));
     CApi reference(Mode::Proposed);
     std::printf("{\n  \"steps\": %ld, \"passes\": %d, \"batch\": %d,\n  \"implementations\": {\n", steps, passes, batch);
     // Interleave the implementations round-robin so that machine noise hits all alike.
@@ -334,6 +341,11 @@ int main(int argc, char **argv) {
         return a[0] == "timing" ? timing(steps, passes, batch) : horizons(steps, passes, batch);
     }
     if (a.size() == 3 && a[0] == "replay") return replay(a[1], std::atol(a[2].c_str()));
-    std::fprintf(stderr, "usage: dpc_bench timing|horizons [--steps N] [--passes P] [--batch B] | dpc_bench replay IMPL N\n");
+    if (a.size() == 1 && a[0] == "list") {
+        for (const std::string &impl : implementations()) std::printf("%s\n", impl.c_str());
+        return 0;
+    }
+    std::fprintf(stderr, "usage: dpc_bench timing|horizons [--steps N] [--passes P] [--batch B] | dpc_bench replay IMPL N"
+                         " | dpc_bench list\n");
     return 2;
 }

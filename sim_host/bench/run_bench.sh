@@ -44,7 +44,7 @@ echo "== host: callgrind instructions per step (replays of 1000 and 2000 steps, 
 : > "$out/raw/host_callgrind.txt"
 horizon_impls=""
 for h in 30 300 1000; do horizon_impls="$horizon_impls constant-time-h$h direct-h$h"; done
-for impl in dpc-proposed dpc-dob-hold dpc-corrected dpc-classic dpc-none naive dynamic-double dynamic-float $horizon_impls; do
+for impl in $(build/sim_host/dpc_bench list) $horizon_impls; do
   for n in 1000 2000; do
     ir=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null build/sim_host/dpc_bench replay "$impl" "$n" 2>&1 |
          sed -n 's/.*Collected : \([0-9]*\).*/\1/p')

@@ -15,7 +15,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-CONTROLLERS = ["proposed", "dob-hold", "corrected", "classic", "none"]
+# Each mode's line; the modes themselves are those the comparison ran (controllers()).
 STYLE = {
     "proposed": dict(color="tab:red", lw=1.4, zorder=5),
     "dob-hold": dict(color="tab:green", lw=1.0),
@@ -37,6 +37,12 @@ def read_columns(path):
             for name, value in zip(header, row):
                 cols[name].append(float(value))
     return cols
+
+
+def controllers(directory):
+    """The controllers dpc_sim --compare ran, in its order: comparison.csv's rows."""
+    with open(os.path.join(directory, "comparison.csv"), newline="") as f:
+        return [row["controller"] for row in csv.DictReader(f)]
 
 
 def load(directory, controller):
@@ -61,7 +67,7 @@ def fig_tracking(runs, out):
         t = runs["proposed"][1]["t"]
         converging = [ref]
         diverging = []
-        for c in CONTROLLERS:
+        for c in runs:
             summary, traj, _ = runs[c]
             y = [v * DEG for v in traj[name]]
             if summary["diverged"]:
@@ -155,7 +161,7 @@ def main(argv):
         sys.stderr.write("usage: plot_paper.py DIR\n")
         return 2
     directory = argv[1]
-    runs = {c: load(directory, c) for c in CONTROLLERS}
+    runs = {c: load(directory, c) for c in controllers(directory)}
     for fig in (fig_tracking, fig_proposed_state, fig_disturbance, fig_control):
         fig(runs, directory)
     print("wrote %s/fig1_tracking.png .. fig4_control.png" % directory)

@@ -14,7 +14,6 @@ import os
 import subprocess
 import sys
 
-CONTROLLERS = ["proposed", "dob-hold", "corrected", "classic", "none"]
 DEG = 180.0 / math.pi
 T = 0.01
 H = 30
@@ -30,6 +29,9 @@ class Study:
         self.campaign = os.path.join(build, "sim_host", "dpc_campaign")
         self.out = out
         self.steps = steps
+        # every controller mode, as dpc_sim names them
+        self.controllers = subprocess.run([self.sim, "--list-modes"], check=True, stdout=subprocess.PIPE,
+                                          text=True).stdout.split()
 
     def compare(self, case, flags):
         """Every controller on one study; per controller: bounded (angles < 90 deg all
@@ -38,7 +40,7 @@ class Study:
         cmd = [self.sim, "--compare", "--no-plots", "--steps", str(self.steps), "--out", d] + flags
         run(cmd)
         result = {}
-        for c in CONTROLLERS:
+        for c in self.controllers:
             result[c] = self.controller_figures(os.path.join(d, c))
         return " ".join(["dpc_sim", "--compare"] + flags), result
 
@@ -68,10 +70,11 @@ def cell(fig):
 
 
 def table(title, rows, note, header="case"):
+    controllers = list(rows[0][2])  # the controllers of the first row's study, in their order
     lines = ["### " + title, "", note, "",
-             "| %s | %s |" % (header, " | ".join(CONTROLLERS)), "|---|" + "---|" * len(CONTROLLERS)]
+             "| %s | %s |" % (header, " | ".join(controllers)), "|---|" + "---|" * len(controllers)]
     for label, cmd, result in rows:
-        lines.append("| %s | %s |" % (label, " | ".join(cell(result[c]) for c in CONTROLLERS)))
+        lines.append("| %s | %s |" % (label, " | ".join(cell(result[c]) for c in controllers)))
     lines += ["", "Commands: " + "; ".join("`%s`" % cmd for _, cmd, _ in rows[:2]) + ("; ..." if len(rows) > 2 else ""), ""]
     return lines
 

@@ -43,7 +43,7 @@ if [ -x "$design" ]; then
   done
 fi
 
-for mode in proposed dob-hold corrected classic none; do
+for mode in $("$sim" --list-modes); do
   echo "fc_host/$mode $("$fc/fc_scenario_host" --mode "$mode" --steps 2000 --rows | grep -v "^dpc_step cost" | sed "s/ sizeof(dpc_t)=[0-9]*//" | sha256sum | cut -d' ' -f1)"
   echo "fc_host_strict/$mode $("$fc/fc_scenario_host_strict" --mode "$mode" --steps 2000 --rows | grep -v "^dpc_step cost" | sed "s/ sizeof(dpc_t)=[0-9]*//" | sha256sum | cut -d' ' -f1)"
 done

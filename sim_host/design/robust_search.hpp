@@ -64,7 +64,9 @@ struct DesignChoice {
 
 /// How the penalty of a missed margin is weighed: e^(weight * miss), with the miss in
 /// spectral-radius units (kDiskMissWeight converts a disk margin's shortfall into them).
-constexpr double kStartPenalty = 100;    ///< a factor 2.7 at a miss of 0.01
+constexpr double kStartPenalty = 100;    ///< a factor 2.7 at a miss of 0.01: ranks the compass starts mildly
+/// a factor 2.7 at a miss of 0.001: in the compass a design missing a margin restores it
+/// before its tracking counts
 constexpr double kCompassPenalty = 1000;
 constexpr double kDiskMissWeight = 0.02;  ///< a disk margin 0.1 short weighs as rho 0.002 too large
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "parallel.hpp"
@@ -15,7 +16,6 @@ namespace dpc::sim {
 
 namespace {
 
-constexpr double kRadToDeg = 57.295779513082320876798;
 constexpr std::uint64_t kDrawStream = 0, kNoiseStream = 1;
 
 /// U(lo, hi) from one uniform in [0, 1): lo + (hi - lo) u, two roundings, the same everywhere.
@@ -47,7 +47,19 @@ std::string table_number(double v) {
     return buf;
 }
 
-std::string json_value(double v) { return std::isfinite(v) ? number(v) : "null"; }
+/// A number as JSON: null when not finite (an unbounded run's infinite RMS, a delay error without runs).
+nlohmann::ordered_json json_value(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); }
+
+nlohmann::ordered_json json_values(const std::array<double, 3> &v) {
+    return nlohmann::ordered_json::array({json_value(v[0]), json_value(v[1]), json_value(v[2])});
+}
+
+/// "-2", "+0", "+1": a delay error as the tables name it.
+std::string signed_text(int v) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "%+d", v);
+    return buf;
+}
 
 }  // namespace
 
@@ -105,7 +117,7 @@ RunRecord fly(const CampaignSpec &spec, const RunDraw &draw, Mode mode) {
     RunRecord rec;
     rec.draw = draw;
     rec.mode = mode;
-    const long last_from = static_cast<long>(std::ceil(0.4 * static_cast<double>(s.steps)));
+    const long last_from = evaluation_window_start(s.steps);
     std::array<double, 3> sum_sq{};
     long last_samples = 0;
     bool bounded = true;
@@ -114,7 +126,7 @@ RunRecord fly(const CampaignSpec &spec, const RunDraw &draw, Mode mode) {
         if (!bounded) return false;
         if (row.k >= last_from) {
             for (size_t a = 0; a < 3; ++a) {
-                const double e = (row.x[a] - row.x_d[a]) * kRadToDeg;
+                const double e = (row.x[a] - row.x_d[a]) * kDegPerRad;
                 sum_sq[a] += e * e;
             }
             ++last_samples;
@@ -228,7 +240,7 @@ bool write_campaign_tables(const CampaignSpec &spec, const std::vector<ModeSumma
                      "U(%g, %g), mass U(%g, %g) kg, true delay h %+d..%+d samples, noise %.3g deg and %.3g deg/s.\n\n",
                  spec.runs, static_cast<unsigned long long>(spec.seed), 1 - spec.inertia_spread, 1 + spec.inertia_spread,
                  spec.mass_min_kg, spec.mass_max_kg, -spec.delay_error_max, spec.delay_error_max,
-                 spec.noise_angle_rad * kRadToDeg, spec.noise_rate_rad_s * kRadToDeg);
+                 spec.noise_angle_rad * kDegPerRad, spec.noise_rate_rad_s * kDegPerRad);
     std::fprintf(md, "| controller | bounded | median RMS phi | theta | psi | p95 RMS phi | theta | psi |");
     std::fprintf(csv, "controller,runs,bounded_fraction,median_rms_phi_deg,median_rms_theta_deg,median_rms_psi_deg,"
                       "p95_rms_phi_deg,p95_rms_theta_deg,p95_rms_psi_deg");
@@ -241,8 +253,7 @@ bool write_campaign_tables(const CampaignSpec &spec, const std::vector<ModeSumma
     for (size_t i = 0; i < errors.size(); ++i) std::fprintf(md, "---:|");
     std::fprintf(md, "\n");
     std::fprintf(csv, "\n");
-    std::fprintf(js, "{\n  \"runs\": %ld,\n  \"seed\": %llu,\n  \"controllers\": {", spec.runs,
-                 static_cast<unsigned long long>(spec.seed));
+    nlohmann::ordered_json controllers = nlohmann::ordered_json::object();
     for (size_t i = 0; i < summary.size(); ++i) {
         const ModeSummary &m = summary[i];
         std::fprintf(md, "| %s | %.1f %% |", mode_name(m.mode), 100 * m.bounded_fraction);
@@ -260,19 +271,18 @@ bool write_campaign_tables(const CampaignSpec &spec, const std::vector<ModeSumma
         for (double v : m.p95_deg) std::fprintf(csv, ",%s", number(v).c_str());
         for (double v : m.bounded_by_delay) std::fprintf(csv, ",%s", std::isnan(v) ? "" : number(v).c_str());
         std::fprintf(csv, "\n");
-        std::fprintf(js, "%s\n    \"%s\": {\"runs\": %ld, \"bounded_fraction\": %s, \"median_rms_deg\": [%s, %s, %s], "
-                         "\"p95_rms_deg\": [%s, %s, %s], \"bounded_by_delay_error\": {",
-                     i ? "," : "", mode_name(m.mode), m.runs, json_value(m.bounded_fraction).c_str(),
-                     json_value(m.median_deg[0]).c_str(), json_value(m.median_deg[1]).c_str(),
-                     json_value(m.median_deg[2]).c_str(), json_value(m.p95_deg[0]).c_str(),
-                     json_value(m.p95_deg[1]).c_str(), json_value(m.p95_deg[2]).c_str());
-        for (size_t j = 0; j < m.delay_errors.size(); ++j)
-            std::fprintf(js, "%s\"%+d\": %s", j ? ", " : "", m.delay_errors[j], json_value(m.bounded_by_delay[j]).c_str());
-        std::fprintf(js, "}}");
+        nlohmann::ordered_json by_delay = nlohmann::ordered_json::object();
+        for (size_t j = 0; j < m.delay_errors.size(); ++j) by_delay[signed_text(m.delay_errors[j])] = json_value(m.bounded_by_delay[j]);
+        controllers[mode_name(m.mode)] = {{"runs", m.runs},
+                                          {"bounded_fraction", json_value(m.bounded_fraction)},
+                                          {"median_rms_deg", json_values(m.median_deg)},
+                                          {"p95_rms_deg", json_values(m.p95_deg)},
+                                          {"bounded_by_delay_error", by_delay}};
     }
-    std::fprintf(js, "\n  }\n}\n");
+    const nlohmann::ordered_json summary_json = {{"runs", spec.runs}, {"seed", spec.seed}, {"controllers", controllers}};
+    std::fprintf(js, "%s\n", summary_json.dump(2).c_str());
     std::fprintf(md, "\nRMS: last 60 %% of each run, deg, on the true state; an unbounded run (an angle reaching "
-                     "90 deg) counts as infinite.\n");
+                     "%g deg) counts as infinite.\n", spec.bound_rad * kDegPerRad);
     bool good = true;
     for (std::FILE *f : {md, csv, js}) {
         good &= std::ferror(f) == 0;

@@ -43,6 +43,7 @@
 #include <vector>
 
 #include "design_types.hpp"
+#include "dpc/paper_config.hpp"
 #include "margins.hpp"
 #include "requirements.hpp"
 #include "tracking.hpp"
@@ -53,8 +54,8 @@ struct DesignChoice {
     std::array<double, 3> angle_gain_scale{{1, 1, 1}};  ///< [-] factor on row i's angle gains of the base K
     std::array<double, 3> rate_gain_scale{{1, 1, 1}};   ///< [-] factor on row i's rate gains
     std::array<double, 3> observer_eigenvalue{{0.9, 0.9, 0.9}};  ///< mu_i of I - L B
-    double omega0_rad_s = 0.35;
-    int predictor_order = 2;
+    double omega0_rad_s = PaperSettings<double>::omega0_rad_s;  ///< [rad/s] by default the paper's
+    int predictor_order = PaperSettings<double>::predictor_order;
     double filter_pole = 0;
 
     /// Both factors of each row equal: K's rows scaled.
@@ -63,7 +64,9 @@ struct DesignChoice {
 
 /// How the penalty of a missed margin is weighed: e^(weight * miss), with the miss in
 /// spectral-radius units (kDiskMissWeight converts a disk margin's shortfall into them).
-constexpr double kStartPenalty = 100;    ///< a factor 2.7 at a miss of 0.01
+constexpr double kStartPenalty = 100;    ///< a factor 2.7 at a miss of 0.01: ranks the compass starts mildly
+/// a factor 2.7 at a miss of 0.001: in the compass a design missing a margin restores it
+/// before its tracking counts
 constexpr double kCompassPenalty = 1000;
 constexpr double kDiskMissWeight = 0.02;  ///< a disk margin 0.1 short weighs as rho 0.002 too large
 

@@ -33,7 +33,7 @@ TEST_CASE("dpc_sim's --controller takes every mode and names them all when it do
         CHECK(mode_name(o.study.study.controller.mode) == name);
     }
     CliOptions o;
-    CHECK(parse_cli({"--controller", "pid", "--out", "x"}, o) == "--controller needs one of " + mode_list());
+    CHECK(parse_cli({"--controller", "pid", "--out", "x"}, o) == "--controller needs one of " + mode_list() + ", got 'pid'");
     CliOptions list;
     CHECK(parse_cli({"--list-modes"}, list) == "");  // no --out needed
     CHECK(list.list_modes);

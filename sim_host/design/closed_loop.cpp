@@ -32,8 +32,8 @@ struct TrueDelay {
 ClosedLoopLayout plan(const Design &d, const TrueDelay &delay, bool broken_at_input) {
     const Mode m = d.mode;
     const int h = d.delay_steps;
-    const bool dob = m == Mode::Proposed || m == Mode::DobHold;
-    const bool corrects = uses_prediction_correction(m);
+    const bool dob = predicts_disturbance(m) || holds_estimate(m);
+    const bool corrects = corrects_prediction(m);
     ClosedLoopLayout l;
     int next = 6;
     auto take = [&next](int count) {
@@ -42,9 +42,9 @@ ClosedLoopLayout plan(const Design &d, const TrueDelay &delay, bool broken_at_in
         return at;
     };
     if (dob) l.observer = take(3);
-    if (m == Mode::Proposed) l.predictor = take(3 * (d.predictor_order + 1));
+    if (predicts_disturbance(m)) l.predictor = take(3 * (d.predictor_order + 1));
     if (corrects && d.filter_pole > 0) l.filter = take(3);
-    const int controller_inputs = m == Mode::None ? 0 : h;
+    const int controller_inputs = predicts_state(m) ? h : 0;
     if (broken_at_input) {
         // The controller's record of its commands and the plant's delay line are two signals.
         l.input_count = controller_inputs;
@@ -58,7 +58,7 @@ ClosedLoopLayout plan(const Design &d, const TrueDelay &delay, bool broken_at_in
         l.plant_input_count = l.input_count;
     }
     l.history_count = h;
-    if (m == Mode::Proposed) l.predicted_disturbances = take(3 * h);
+    if (predicts_disturbance(m)) l.predicted_disturbances = take(3 * h);
     if (corrects) l.predictions = take(3 * h);
     l.size = next;
     if (broken_at_input) l.plant_input_now = next;
@@ -99,8 +99,8 @@ void observer_stage(const Design &d, const Columns &c, ControllerRows &r) {
 /// (3b) per axis: Dhat_i = (1 + C_p B_p) dhat_i + C_p (A_p - I) xihat_i, and the next xihat.
 void predictor_stage(const Design &d, const Columns &c, ControllerRows &r) {
     r.Dhat = Rows::Zero(3, c.count);
-    if (d.mode == Mode::DobHold) r.Dhat = r.dhat;
-    if (d.mode != Mode::Proposed) return;
+    if (holds_estimate(d.mode)) r.Dhat = r.dhat;
+    if (!predicts_disturbance(d.mode)) return;
     const int terms = d.predictor_order + 1;
     DisturbancePredictor<double, 3, kDesignMaxOrder> predictor;
     predictor.configure(d.sample_period_s, d.delay_steps, d.predictor_order, d.omega0_rad_s);
@@ -129,11 +129,11 @@ void horizon_stage(const Design &d, const Columns &c, ControllerRows &r) {
     Rows xp = Rows::Zero(6, c.count);
     walk_input_powers(d.A, d.B, d.delay_steps, [&](int i, const MatXU &A_i_B) {
         xp += A_i_B * c.input(i + 1);
-        if (d.mode == Mode::Proposed) xp += A_i_B * c.past_disturbance(i + 1);
+        if (predicts_disturbance(d.mode)) xp += A_i_B * c.past_disturbance(i + 1);
         horizon_sum += A_i_B;
     });
     xp += state_power(d.A, d.delay_steps) * r.x;
-    if (d.mode == Mode::DobHold) xp += horizon_sum * r.dhat;
+    if (holds_estimate(d.mode)) xp += horizon_sum * r.dhat;
     r.Kxp = d.K * xp;
 }
 
@@ -141,7 +141,7 @@ void horizon_stage(const Design &d, const Columns &c, ControllerRows &r) {
 /// when p = 0.
 void correction_stage(const Design &d, const Columns &c, ControllerRows &r) {
     r.K_chi = r.Kxp;
-    if (!uses_prediction_correction(d.mode)) return;
+    if (!corrects_prediction(d.mode)) return;
     Rows K_error = d.K * r.x - c.past_prediction(d.delay_steps);
     if (c.l.filter >= 0) {
         K_error = d.filter_pole * c.block(c.l.filter, 3) + (1 - d.filter_pole) * K_error;
@@ -156,7 +156,7 @@ ControllerRows controller_rows(const Design &d, const Columns &c) {
     r.x = c.block(c.l.x, 6);
     observer_stage(d, c, r);
     predictor_stage(d, c, r);
-    if (d.mode == Mode::None) {
+    if (!predicts_state(d.mode)) {
         r.K_chi = d.K * r.x;
     } else {
         horizon_stage(d, c, r);

@@ -62,7 +62,7 @@ double InputLoopResponse::nyquist_rad_s() const { return sim::kPi / design_.samp
 
 Mat3c InputLoopResponse::disturbance_loop(double omega_rad_s) const {
     const Design &d = design_;
-    if (d.mode != Mode::Proposed) return Mat3c::Zero();
+    if (!predicts_disturbance(d.mode)) return Mat3c::Zero();
     const double wT = omega_rad_s * d.sample_period_s;
     const Complex z = std::polar(1.0, wT), z_h = std::polar(1.0, -d.delay_steps * wT);
     const Mat3c LB = (d.L * d.B).cast<Complex>();
@@ -79,23 +79,23 @@ Mat3c InputLoopResponse::at(double omega_rad_s) const {
     const Mat3c I3 = Mat3c::Identity();
 
     Linear<3> dhat;  // (3a)
-    if (m == Mode::Proposed || m == Mode::DobHold) {
+    if (predicts_disturbance(m) || holds_estimate(m)) {
         const Mat3c LB = (d.L * d.B).cast<Complex>();
         const Eigen::PartialPivLU<Mat3c> observer((z - 1.0) * I3 + LB);
         dhat.a = observer.solve(Mat36c(d.L.cast<Complex>() * (z * I6 - d.A.cast<Complex>())));
         dhat.b = observer.solve(Mat3c(-LB * z_h));
     }
     Linear<3> Dhat = dhat;  // (3b); dob-hold: the estimate itself
-    if (m == Mode::Proposed) {
+    if (predicts_disturbance(m)) {
         const Complex q = predictor_transfer(z, predictor_A_, predictor_B_, predictor_C_);
         Dhat.a *= q;
         Dhat.b *= q;
-    } else if (m != Mode::DobHold) {
+    } else if (!holds_estimate(m)) {
         Dhat = Linear<3>{};
     }
     Linear<6> chi;
     chi.a = I6;
-    if (m != Mode::None) {  // (3c)
+    if (predicts_state(m)) {  // (3c)
         Mat63c horizon = Mat63c::Zero();
         Complex delay = 1;
         for (const MatXU &A_i_B : A_i_B_) {
@@ -105,15 +105,15 @@ Mat3c InputLoopResponse::at(double omega_rad_s) const {
         Linear<6> xp;
         xp.a = A_h_.cast<Complex>();
         xp.b = horizon;
-        if (m == Mode::Proposed) {
+        if (predicts_disturbance(m)) {
             xp.a += horizon * Dhat.a;
             xp.b += horizon * Dhat.b;
-        } else if (m == Mode::DobHold) {
+        } else if (holds_estimate(m)) {
             xp.a += horizon_sum_.cast<Complex>() * dhat.a;
             xp.b += horizon_sum_.cast<Complex>() * dhat.b;
         }
         chi = xp;
-        if (uses_prediction_correction(m)) {  // (3d)
+        if (corrects_prediction(m)) {  // (3d)
             const Complex F = (1 - d.filter_pole) * z / (z - d.filter_pole);
             chi.a = (1.0 - F * z_h) * xp.a + F * I6;
             chi.b = (1.0 - F * z_h) * xp.b;

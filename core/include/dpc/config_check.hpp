@@ -72,7 +72,7 @@ Status check_params(const ControllerParams<Scalar, NX, NU> &p) {
     if (!is_valid_mode(static_cast<int>(p.mode))) return Status::BadMode;
     if (p.predictor_order < 0 || p.predictor_order > MaxOrder) return Status::OrderOutOfRange;
     // The Taylor remainder needs r <= h - 2 (eq. (15)); only the proposed mode predicts.
-    if (mode_traits(p.mode).predicts_disturbance && p.predictor_order > p.delay_steps - 2)
+    if (predicts_disturbance(p.mode) && p.predictor_order > p.delay_steps - 2)
         return Status::OrderOutOfRange;
     const Scalar w0 = p.omega0_rad_s;
     if (!std::isfinite(w0) || !(w0 > 0) || !(w0 * T < Scalar(2))) return Status::BadOmega0;
@@ -93,7 +93,7 @@ Status check_params(const ControllerParams<Scalar, NX, NU> &p) {
     if (!all_finite(L_A_minus_I) || !all_finite(L_B) || !all_finite(predictor.gains_times_T()) ||
         !all_finite(predictor.horizon_coefficients()))
         return Status::PrecomputeOverflow;
-    if (kConstantTimeHorizon && mode_traits(p.mode).predicts_state &&
+    if (kConstantTimeHorizon && predicts_state(p.mode) &&
         !(static_cast<double>(horizon_amplification<Scalar, NX>(p.A, p.delay_steps)) <= kMaxHorizonAmplification))
         return Status::HorizonAmplification;
     return Status::Ok;

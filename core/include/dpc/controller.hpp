@@ -69,7 +69,6 @@ public:
     struct Constants {
         bool initialized = false;
         Mode mode = Mode::Proposed;
-        ModeTraits traits = mode_traits(Mode::Proposed);  ///< what the mode's step does, read by the real-time path
         int h = 0;
         MatUX K;
         typename D::MatXX A;  ///< the model, for bridging a dropout and advancing the horizon sum
@@ -151,7 +150,6 @@ public:
         Constants &c = constants_;
         c.initialized = true;
         c.mode = p.mode;
-        c.traits = mode_traits(p.mode);
         c.h = p.delay_steps;
         c.K = p.K;
         c.A = p.A;
@@ -250,42 +248,42 @@ public:
     }
 
 private:
-    /// The values one step forms (MODEL.md 3a-3e), written to the State only by the commit,
-    /// once every one of them is finite.
-    struct StepValues {
-        VecX xp;                                 ///< (3c) xp(k), the prediction of x(k+h)
-        VecU dhat;                               ///< (3a) dhat(k)
-        typename Observer::State observer_next;  ///< (3a) the observer's state for k+1
-        VecU Dhat;                               ///< (3b) the disturbance the mode uses
-        VecX chi;                                ///< (3d) the state the feedback acts on
-        VecU u;                                  ///< (3e) the applied command, trim included
-        VecU net_input;                          ///< u(k) + M_d
-        VecU horizon_input;                      ///< w(k) = u(k) + M_d (+ Dhat(k) where predicted)
-        Scalar probe = Scalar(0);                ///< NaN once any result is not finite
-    };
-
     /// The step of MODEL.md section 3 on the state x (measured, or bridged by step_dropout),
     /// with finite inputs: the stages in order, then the commit if every result is finite.
+    /// What the stages form are locals here, not a struct, so that they stay in registers
+    /// (gathered in one, they cost a Cortex-M7 step 40 instructions and 100 B of stack).
     template <typename StateVec, typename RefVec>
     DPC_ALWAYS_INLINE static Status advance(const Constants &c, State &state_, const Eigen::MatrixBase<StateVec> &x,
                                             const Eigen::MatrixBase<RefVec> &x_ref, const VecU *u_ff, VecU &u_out,
                                             bool bridged) {
         const State &s = state_;
-        StepValues v;
-        predict_state(c, s, x, v);
+        VecX xp, chi;
+        predict_state(c, s, x, xp);
+        VecU dhat;
+        typename Observer::State observer_next;
         const VecU &input_acting = s.net_input.newest(c.h - 1);  // u(k-h) + M_d
-        c.observer.update(s.observer, x, input_acting, v.dhat, v.observer_next);  // (3a)
+        c.observer.update(s.observer, x, input_acting, dhat, observer_next);  // (3a)
+        VecU Dhat;
+        Scalar probe = Scalar(0);  // NaN once any result below is not finite
         const unsigned predictor_next = 1u - s.predictor_current;
-        predict_disturbance(c, state_, predictor_next, v);
-        add_held_estimate(c, v);
-        correct_prediction(c, state_, x, v.xp, v.chi);
-        apply_law(c, x_ref, u_ff, v);
-        probe_results(v);
+        predict_disturbance(c, state_, predictor_next, dhat, Dhat, probe);
+        add_held_estimate(c, dhat, xp);
+        correct_prediction(c, state_, x, xp, chi);
+        VecU u, net_input, horizon_input;
+        apply_law(c, chi, x_ref, Dhat, u_ff, u, net_input, horizon_input, probe);
+        probe += nonfinite_probe(xp) + nonfinite_probe(chi) + nonfinite_probe(horizon_input) +
+                 nonfinite_probe(observer_next.z);
         const unsigned horizon_next = 1u - s.horizon_current;
-        advance_horizon_sum(c, state_, horizon_next, v);
-        if (!(v.probe == Scalar(0))) return reject(c, Status::StepOverflow, u_out);
-        commit(c, state_, x, input_acting, bridged, predictor_next, horizon_next, v);
-        u_out = v.u;
+        advance_horizon_sum(c, state_, horizon_next, horizon_input, probe);
+        if (!(probe == Scalar(0))) return reject(c, Status::StepOverflow, u_out);
+        State &w = state_;  // (3f) commit
+        w.state_used = x;
+        w.input_acting = input_acting;  // read before the push below moves the history
+        w.dropouts = bridged ? s.dropouts + 1u : 0u;
+        w.observer = observer_next;
+        push_histories(c, w, predictor_next, horizon_next, net_input, horizon_input, xp);
+        record(w.last, dhat, Dhat, chi, u);
+        u_out = u;
         return Status::Ok;
     }
 
@@ -294,64 +292,59 @@ private:
     /// None predicts nothing (its xp is reported as 0).
     template <typename StateVec>
     DPC_ALWAYS_INLINE static void predict_state(const Constants &c, const State &s,
-                                                const Eigen::MatrixBase<StateVec> &x, StepValues &v) {
-        if (!c.traits.predicts_state)
-            v.xp.setZero();
+                                                const Eigen::MatrixBase<StateVec> &x, VecX &xp) {
+        if (!predicts_state(c.mode))
+            xp.setZero();
         else
-            c.horizon.predict(x, s.horizon_input, s.horizon[s.horizon_current], v.xp);
+            c.horizon.predict(x, s.horizon_input, s.horizon[s.horizon_current], xp);
     }
 
     /// (3b) the disturbance the mode lets into the prediction and the control law. The
     /// predictor's next state goes straight into its spare buffer: a rejected step leaves the
     /// current one untouched, and the commit only flips the index.
     DPC_ALWAYS_INLINE static void predict_disturbance(const Constants &c, State &state_, unsigned predictor_next,
-                                                      StepValues &v) {
+                                                      const VecU &dhat, VecU &Dhat, Scalar &probe) {
         const State &s = state_;
-        if (c.traits.predicts_disturbance) {
+        if (predicts_disturbance(c.mode)) {
             typename Predictor::State &next = state_.predictor[predictor_next];
-            c.predictor.update(s.predictor[s.predictor_current], v.dhat, v.Dhat, next);
-            v.probe += nonfinite_probe(next);
-        } else if (c.traits.holds_estimate) {
-            v.Dhat = v.dhat;
+            c.predictor.update(s.predictor[s.predictor_current], dhat, Dhat, next);
+            probe += nonfinite_probe(next);
+        } else if (holds_estimate(c.mode)) {
+            Dhat = dhat;
         } else {
-            v.Dhat.setZero();
+            Dhat.setZero();
         }
     }
 
     /// dob-hold (section 4): dhat(k) held over the whole horizon adds (sum_{i<h} A^i B) dhat(k)
     /// to the prediction.
-    DPC_ALWAYS_INLINE static void add_held_estimate(const Constants &c, StepValues &v) {
-        if (!c.traits.holds_estimate) return;
+    DPC_ALWAYS_INLINE static void add_held_estimate(const Constants &c, const VecU &dhat, VecX &xp) {
+        if (!holds_estimate(c.mode)) return;
         Scalar held[NX];
-        mat_vec(c.horizon.horizon_input_sum(), v.dhat, held);
+        mat_vec(c.horizon.horizon_input_sum(), dhat, held);
         DPC_UNROLL
-        for (int r = 0; r < NX; ++r) v.xp(r) += held[r];
+        for (int r = 0; r < NX; ++r) xp(r) += held[r];
     }
 
     /// (3e) u(k) = -K (chi(k) - x_d(k+h)) - Dhat(k) - M_d [+ u_ff], then saturation; the
-    /// applied u is what every history records.
+    /// applied u is what every history records: u + M_d, and w = u + M_d (+ Dhat in proposed).
     template <typename RefVec>
-    DPC_ALWAYS_INLINE static void apply_law(const Constants &c, const Eigen::MatrixBase<RefVec> &x_ref,
-                                            const VecU *u_ff, StepValues &v) {
+    DPC_ALWAYS_INLINE static void apply_law(const Constants &c, const VecX &chi, const Eigen::MatrixBase<RefVec> &x_ref,
+                                            const VecU &Dhat, const VecU *u_ff, VecU &u, VecU &net_input,
+                                            VecU &horizon_input, Scalar &probe) {
         Scalar feedback[NU];
-        mat_vec(c.K, v.chi - x_ref, feedback);  // the difference is formed term by term, not stored
+        mat_vec(c.K, chi - x_ref, feedback);  // the difference is formed term by term, not stored
         DPC_UNROLL
         for (int i = 0; i < NU; ++i) {
-            Scalar command = (-feedback[i] - v.Dhat(i)) - c.trim(i);
-            if (u_ff != nullptr) command += (*u_ff)(i);
-            v.probe += Scalar(0) * command;  // an overflow must not hide behind the saturation
-            command = command < c.u_min(i) ? c.u_min(i) : command;
-            command = command > c.u_max(i) ? c.u_max(i) : command;
-            v.u(i) = command;
-            v.net_input(i) = command + c.trim(i);
-            v.horizon_input(i) = c.traits.predicts_disturbance ? v.net_input(i) + v.Dhat(i) : v.net_input(i);
+            Scalar v = (-feedback[i] - Dhat(i)) - c.trim(i);
+            if (u_ff != nullptr) v += (*u_ff)(i);
+            probe += Scalar(0) * v;  // an overflow must not hide behind the saturation
+            v = v < c.u_min(i) ? c.u_min(i) : v;
+            v = v > c.u_max(i) ? c.u_max(i) : v;
+            u(i) = v;
+            net_input(i) = v + c.trim(i);
+            horizon_input(i) = predicts_disturbance(c.mode) ? net_input(i) + Dhat(i) : net_input(i);
         }
-    }
-
-    /// Every value the commit stores, probed for a NaN or Inf.
-    DPC_ALWAYS_INLINE static void probe_results(StepValues &v) {
-        v.probe += nonfinite_probe(v.xp) + nonfinite_probe(v.chi) + nonfinite_probe(v.horizon_input) +
-                   nonfinite_probe(v.observer_next.z);
     }
 
     /// (3c) the horizon sum of the next step, from the history as this step read it and the
@@ -360,44 +353,44 @@ private:
     DPC_ALWAYS_INLINE static void advance_horizon_sum([[maybe_unused]] const Constants &c,
                                                       [[maybe_unused]] State &state_,
                                                       [[maybe_unused]] unsigned horizon_next,
-                                                      [[maybe_unused]] StepValues &v) {
+                                                      [[maybe_unused]] const VecU &horizon_input,
+                                                      [[maybe_unused]] Scalar &probe) {
         if constexpr (Horizon::has_state) {
-            if (c.traits.predicts_state) {
+            if (predicts_state(c.mode)) {
                 const State &s = state_;
                 typename Horizon::State &next = state_.horizon[horizon_next];
-                c.horizon.advance(c.A, c.B, s.horizon[s.horizon_current], s.horizon_input, v.horizon_input, next);
-                v.probe += nonfinite_probe(next.block[0] + next.block[1]);
+                c.horizon.advance(c.A, c.B, s.horizon[s.horizon_current], s.horizon_input, horizon_input, next);
+                probe += nonfinite_probe(next.block[0] + next.block[1]);
             }
         }
     }
 
-    /// (3f) the step's values become the State: flip the spare buffers, push the histories.
-    template <typename StateVec>
-    DPC_ALWAYS_INLINE static void commit(const Constants &c, State &w, const Eigen::MatrixBase<StateVec> &x,
-                                         const VecU &input_acting, bool bridged, unsigned predictor_next,
-                                         unsigned horizon_next, const StepValues &v) {
-        w.state_used = x;
-        w.input_acting = input_acting;  // read before the push below moves the history
-        w.dropouts = bridged ? w.dropouts + 1u : 0u;
-        w.observer = v.observer_next;
-        if (c.traits.predicts_disturbance) w.predictor_current = predictor_next;
-        w.net_input.push(v.net_input);
-        w.horizon_input.push(v.horizon_input);
-        w.predictions.push(v.xp);
+    /// (3f) the histories take the step's values, and the spare buffers it wrote become current.
+    DPC_ALWAYS_INLINE static void push_histories(const Constants &c, State &w, unsigned predictor_next,
+                                                 [[maybe_unused]] unsigned horizon_next, const VecU &net_input,
+                                                 const VecU &horizon_input, const VecX &xp) {
+        if (predicts_disturbance(c.mode)) w.predictor_current = predictor_next;
+        w.net_input.push(net_input);
+        w.horizon_input.push(horizon_input);
+        w.predictions.push(xp);
         if constexpr (Horizon::has_state) {
-            if (c.traits.predicts_state) w.horizon_current = horizon_next;
+            if (predicts_state(c.mode)) w.horizon_current = horizon_next;
         }
         if (uses_filter(c)) w.filter_current = 1u - w.filter_current;
-        Recorded &t = w.last;
-        t.dhat = v.dhat;
-        t.dpred = v.Dhat;
-        t.chi = v.chi;
-        t.u = v.u;
+    }
+
+    /// (3f) what telemetry reports of the step.
+    DPC_ALWAYS_INLINE static void record(Recorded &t, const VecU &dhat, const VecU &Dhat, const VecX &chi,
+                                         const VecU &u) {
+        t.dhat = dhat;
+        t.dpred = Dhat;
+        t.chi = chi;
+        t.u = u;
         t.steps += t.steps != UINT32_MAX ? 1u : 0u;
     }
 
     /// Whether the robustness filter runs: a configuration, not data.
-    static bool uses_filter(const Constants &c) { return c.traits.corrects_prediction && c.filter_pole > Scalar(0); }
+    static bool uses_filter(const Constants &c) { return corrects_prediction(c.mode) && c.filter_pole > Scalar(0); }
 
     /// (3d) chi(k) = xp(k) + e_f(k). The prediction error e(k) = x(k) - xp(k-h) counts once
     /// xp(k-h) exists; the "exists" test is a 0/1 weight rather than a branch, so steps
@@ -411,9 +404,9 @@ private:
                                                      const Eigen::MatrixBase<StateVec> &x, const VecX &xp, VecX &chi) {
         const State &s = state_;
         const int h = c.h;
-        if (!c.traits.predicts_state) {
+        if (!predicts_state(c.mode)) {
             chi = x;
-        } else if (c.traits.corrects_prediction) {
+        } else if (corrects_prediction(c.mode)) {
             const Scalar have_past_prediction = s.last.steps >= static_cast<std::uint32_t>(h) ? Scalar(1) : Scalar(0);
             const VecX &past_prediction = s.predictions.newest(h - 1);
             if (uses_filter(c)) {

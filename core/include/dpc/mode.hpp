@@ -1,6 +1,8 @@
 // The five controllers of the study (MODEL.md section 4), all run by the same code.
 #pragma once
 
+#include "dpc/compiler.hpp"
+
 namespace dpc {
 
 enum class Mode : int {
@@ -13,34 +15,26 @@ enum class Mode : int {
 
 constexpr bool is_valid_mode(int m) { return m >= static_cast<int>(Mode::Proposed) && m <= static_cast<int>(Mode::None); }
 
-/// What a mode does in a step (MODEL.md sections 3 and 4): the one table of the modes'
-/// differences. The controller reads it once, at configuration, so that the real-time path
-/// tests these flags and never a mode's name.
-struct ModeTraits {
-    bool predicts_state;          ///< forms the delay-horizon prediction xp(k) (3c); None acts on x(k)
-    bool predicts_disturbance;    ///< Dhat(k) = dhat(k+h|k) from the disturbance predictor (3b), also in w
-    bool holds_estimate;          ///< Dhat(k) = dhat(k), added to xp as if held over the horizon
-    bool corrects_prediction;     ///< chi(k) = xp(k) + e_f(k), the past prediction's error (3d, eq. (29))
-};
+// What a mode does in a step (MODEL.md sections 3 and 4): the one table of the modes'
+// differences, which a step, the configuration check and the design engine read instead of
+// testing a mode's name. Each trait is a comparison of the mode word, which a step holds in
+// a register, and is forced inline. Both were measured on the Cortex-M7: the same traits
+// stored as flags in the controller's constants at configuration cost a step about 30
+// instructions (2.5 %) more, and the traits left to the inliner's budget 16 more.
 
-constexpr ModeTraits mode_traits(Mode m) {
-    switch (m) {
-        case Mode::Proposed: return {true, true, false, true};
-        case Mode::DobHold: return {true, false, true, false};
-        case Mode::Corrected: return {true, false, false, true};
-        case Mode::Classic: return {true, false, false, false};
-        case Mode::None: return {false, false, false, false};
-    }
-    return {false, false, false, false};
-}
-
-/// Does the mode correct the prediction with its own past error (eq. (29))?
-constexpr bool uses_prediction_correction(Mode m) { return mode_traits(m).corrects_prediction; }
+/// Forms the delay-horizon prediction xp(k) (3c); None acts on x(k).
+DPC_ALWAYS_INLINE constexpr bool predicts_state(Mode m) { return m != Mode::None; }
+/// Dhat(k) = dhat(k+h|k) from the disturbance predictor (3b), which also enters w.
+DPC_ALWAYS_INLINE constexpr bool predicts_disturbance(Mode m) { return m == Mode::Proposed; }
+/// Dhat(k) = dhat(k), added to xp as if held over the horizon (dob-hold).
+DPC_ALWAYS_INLINE constexpr bool holds_estimate(Mode m) { return m == Mode::DobHold; }
+/// chi(k) = xp(k) + e_f(k), corrected by the past prediction's error (3d, eq. (29)).
+DPC_ALWAYS_INLINE constexpr bool corrects_prediction(Mode m) { return m == Mode::Proposed || m == Mode::Corrected; }
 
 /// [samples] How far ahead the reference the law acts on must be: the law wants x_d(k + h),
 /// the state the prediction is about; mode None predicts nothing and wants x_d(k)
 /// (MODEL.md section 7, correction 7, and section 4). The one home of this rule.
-constexpr int reference_lead(Mode m, int delay_steps) { return mode_traits(m).predicts_state ? delay_steps : 0; }
+constexpr int reference_lead(Mode m, int delay_steps) { return predicts_state(m) ? delay_steps : 0; }
 
 constexpr const char *mode_name(Mode m) {
     switch (m) {

@@ -2,11 +2,24 @@
 # the firmware images for QEMU's mps2 boards with their tests under the emulator
 # (toolchains/arm-none-eabi-cortex-m7.cmake: mps2-an500, -cortex-m4.cmake: mps2-an386).
 
+# fc_log: the report lines the loop and the deadline monitor share.
+add_library(fc_log STATIC loop/fc_log.c)
+target_include_directories(fc_log PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/loop")
+target_link_libraries(fc_log PUBLIC hal::api PRIVATE hal::fmt)
+dpc_set_warnings(fc_log)
+
 # fc_loop: one source for host and target. It sees dpc.h and hal.h, nothing else.
 add_library(fc_loop STATIC loop/fc_loop.cpp)
 target_include_directories(fc_loop PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/loop")
-target_link_libraries(fc_loop PUBLIC dpc::dpc hal::api PRIVATE hal::fmt)
+target_link_libraries(fc_loop PUBLIC dpc::dpc hal::api fc_log PRIVATE hal::fmt)
 dpc_set_warnings(fc_loop)
+
+# fc_deadline: the deadline monitor of a timer-driven loop; it is fed times, so it builds
+# (and cannot rot) on the host too.
+add_library(fc_deadline STATIC loop/fc_deadline.c)
+target_include_directories(fc_deadline PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/loop")
+target_link_libraries(fc_deadline PUBLIC hal::api fc_log PRIVATE hal::fmt)
+dpc_set_warnings(fc_deadline)
 
 # fc_strict: libdpc, the airframe and the loop compiled together in plain IEEE evaluation
 # order: no fused multiply-add (-ffp-contract=off) and no SIMD reordering of Eigen's sums
@@ -17,7 +30,7 @@ add_library(fc_strict STATIC ${PROJECT_SOURCE_DIR}/core/src/dpc.cpp ${PROJECT_SO
                              loop/fc_loop.cpp)
 target_include_directories(fc_strict PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/loop")
 target_include_directories(fc_strict PUBLIC "${PROJECT_SOURCE_DIR}/hal/sim/include")
-target_link_libraries(fc_strict PUBLIC dpc::core dpc::sim hal::api PRIVATE hal::fmt)
+target_link_libraries(fc_strict PUBLIC dpc::core dpc::sim hal::api fc_log PRIVATE hal::fmt)
 target_compile_options(fc_strict PUBLIC -ffp-contract=off)
 target_compile_definitions(fc_strict PUBLIC EIGEN_DONT_VECTORIZE DPC_PORTABLE_KERNELS)
 dpc_set_warnings(fc_strict)
@@ -106,6 +119,68 @@ fc_add_scenario_image(fc_fault_nan_state LIBRARIES ${fc_default_stack}
 mps2_add_qemu_test(fc_fault_nan_state fc_fault_nan_state STATUS 5
                    REGEX "rejected k=500 status=-15 [(]state x[(]k[)] holds a NaN or Inf; step rejected[)].*steps 1000 rejected 1 first_status -15 at 500"
                    TIMEOUT 60)
+
+# The timer-driven loop (firmware/timed/fc_timed.h): TIMER0 at 100 Hz of a stated core
+# clock starts each period, the core sleeps in WFI between them, and the deadline monitor
+# reports. -icount sleep=off: the idle time is skipped, not slept, so the 10000 periods
+# (100 s of flight) take the wall time of their work only.
+if(DPC_TARGET_CPU STREQUAL "cortex-m7")
+  set(FC_CORE_CLOCK_MHZ 216)  # an STM32H7-class M7
+else()
+  set(FC_CORE_CLOCK_MHZ 168)  # an STM32F4-class M4
+endif()
+add_library(fc_timed_loop STATIC timed/fc_timed.cpp)
+target_include_directories(fc_timed_loop PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/timed")
+target_link_libraries(fc_timed_loop PUBLIC fc_loop fc_deadline hal::airframe PRIVATE hal_mps2)
+dpc_set_warnings(fc_timed_loop)
+fc_add_scenario_image(fc_timed LIBRARIES fc_timed_loop ${fc_default_stack}
+                      DEFINITIONS FC_TIMED FC_CORE_CLOCK_MHZ=${FC_CORE_CLOCK_MHZ})
+mps2_add_qemu_test(fc_timed fc_timed SLEEP_OFF TIMEOUT 300
+                   REGEX "period ${FC_CORE_CLOCK_MHZ}0000 instructions.*steps 10000 rejected 0.*deadline periods 10000 overruns 0 consecutive_max 0 late_starts 0 missed_ticks 0.*deadline tick spacing min ${FC_CORE_CLOCK_MHZ}0000 max ${FC_CORE_CLOCK_MHZ}0000.*deadline cpu share")
+
+# fc_add_same_trajectory_test(<test> <image> <reference image> <status>): both fly the same
+# x(k), u(k) bit for bit (the same checksum); <image> exits with <status>.
+string(REPLACE ";shift=0;" ";shift=0,sleep=off;" fc_sleep_off_emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
+string(REPLACE ";" "|" fc_sleep_off_emulator "${fc_sleep_off_emulator}")
+function(fc_add_same_trajectory_test test image reference status)
+  add_test(NAME ${test}
+           COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${fc_sleep_off_emulator}" "-DELF=$<TARGET_FILE:${image}>"
+                   "-DREFERENCE=$<TARGET_FILE:${reference}>" "-DSTATUS=${status}" -DTIMEOUT=300
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/same_checksum.cmake")
+  set_tests_properties(${test} PROPERTIES TIMEOUT 620 LABELS qemu)
+endfunction()
+# Driven by the timer, the loop flies the trajectory of the free-running fc_scenario.
+fc_add_same_trajectory_test(fc_timed_same_trajectory fc_timed fc_scenario 0)
+
+# Fault drills: the period of k = 500 burns 1.5 periods (an overrun; the next period starts
+# late) or 2.5 periods (one tick is lost as well); a 5-sample sensor dropout at k = 700 is
+# bridged by dpc_step_dropout. The reaction: the late command stands (the trajectory is
+# that of fc_scenario_dropout, the same flight run free), the overrun, the late start and
+# the missed tick are counted, and the run ends in FC_EXIT_OVERRUN (6).
+set(fc_drill_definitions FC_STEPS=1000 FC_DROP_STATES_AT=700 FC_DROP_STATES=5)
+fc_add_scenario_image(fc_scenario_dropout LIBRARIES ${fc_default_stack} DEFINITIONS ${fc_drill_definitions})
+math(EXPR fc_burn_short "${FC_CORE_CLOCK_MHZ} * 15000")
+math(EXPR fc_burn_long "${FC_CORE_CLOCK_MHZ} * 25000")
+set(fc_missed_short 0)
+set(fc_missed_long 1)
+foreach(drill short long)
+  set(image fc_timed_overrun_${drill})
+  fc_add_scenario_image(${image} LIBRARIES fc_timed_loop ${fc_default_stack}
+                        DEFINITIONS FC_TIMED FC_CORE_CLOCK_MHZ=${FC_CORE_CLOCK_MHZ} ${fc_drill_definitions}
+                                    FC_BURN_AT=500 FC_BURN_INSTRUCTIONS=${fc_burn_${drill}})
+  mps2_add_qemu_test(${image} ${image} SLEEP_OFF STATUS 6 TIMEOUT 120
+                     REGEX "k=500 burns ${fc_burn_${drill}} instructions.*steps 1000 rejected 0 bridged 5.*deadline periods 1000 overruns 1 consecutive_max 1 late_starts 1 missed_ticks ${fc_missed_${drill}}.*deadline first overrun k=500 response")
+  fc_add_same_trajectory_test(${image}_late_command ${image} fc_scenario_dropout 6)
+endforeach()
+
+# No static or global state in libdpc (so nothing shared between two controllers in two
+# contexts), and the check of the check: it does find hal_mps2's SysTick wrap counter.
+set(fc_state_check "${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_no_static_state.cmake")
+add_test(NAME core_no_static_state
+         COMMAND "${CMAKE_COMMAND}" "-DNM=${CMAKE_NM}" "-DLIB=$<TARGET_FILE:dpc>" -P "${fc_state_check}")
+add_test(NAME core_no_static_state_check_finds_state
+         COMMAND "${CMAKE_COMMAND}" "-DNM=${CMAKE_NM}" "-DLIB=$<TARGET_FILE:hal_mps2>" -DEXPECT=s_wraps
+                 -P "${fc_state_check}")
 
 # Constants in flash (docs/c-api.md, "Constants in flash"): a constants_dump image prints the bytes
 # of a configuration's dpc_constants_t as computed on this target; at build time QEMU runs

@@ -4,7 +4,9 @@
 // is the one source of the controller's configuration, the simulated airframe and the
 // reference; the options override its mode, length and plant kind. Built with
 // FC_DESIGN_HEADER (a header dpc_design wrote), the controller is that header's
-// configuration instead, flying the study's airframe and reference.
+// configuration instead, flying the study's airframe and reference. Built with FC_TIMED
+// (mps2 only), TIMER0 starts each period instead of the loop running as fast as it can
+// (firmware/timed/fc_timed.h), and the deadline monitor's figures follow the summary.
 #include <cstdlib>
 #include <cstring>
 
@@ -17,6 +19,9 @@
 #include "sim/study_controller.hpp"
 #if defined(FC_DESIGN_HEADER)
 #include FC_DESIGN_HEADER
+#endif
+#if defined(FC_TIMED)
+#include "fc_timed.h"
 #endif
 
 #ifndef FC_MODE
@@ -34,6 +39,18 @@
 #ifndef FC_INJECT_NAN_AT
 #define FC_INJECT_NAN_AT FC_NO_FAULT_INJECTION
 #endif
+#ifndef FC_DROP_STATES_AT
+#define FC_DROP_STATES_AT 0
+#endif
+#ifndef FC_DROP_STATES
+#define FC_DROP_STATES 0
+#endif
+#ifndef FC_BURN_AT
+#define FC_BURN_AT FC_NO_FAULT_INJECTION
+#endif
+#ifndef FC_BURN_INSTRUCTIONS
+#define FC_BURN_INSTRUCTIONS 0
+#endif
 #ifndef DPC_BOARD_NAME
 #define DPC_BOARD_NAME "host"
 #endif
@@ -48,6 +65,8 @@ struct Scenario {
     int log_rows = FC_LOG_ROWS;
     bool continuous_plant = FC_PLANT_CONTINUOUS;
     uint32_t inject_nan_at = FC_INJECT_NAN_AT;
+    uint32_t drop_states_at = FC_DROP_STATES_AT; ///< first sample of a sensor dropout
+    uint32_t drop_states = FC_DROP_STATES;       ///< its length in samples (0: none)
 };
 
 #if defined(FC_HOST)
@@ -105,6 +124,28 @@ void log_banner(const Scenario &s) {
     hal_log(line);
 }
 
+#if defined(FC_TIMED)
+void log_timed_banner(const fc_timed_options_t &t) {
+    char line[200];
+    fmt_t f;
+    fmt_init(&f, line, sizeof line);
+    fmt_str(&f, "timed: TIMER0 at 100 Hz of a ");
+    fmt_u32(&f, t.clock_mhz);
+    fmt_str(&f, " MHz core, period ");
+    fmt_u32(&f, t.clock_mhz * 10000u);
+    fmt_str(&f, " instructions (-icount shift=0: 1 instruction = 1 ns virtual = 1 cycle of that core)");
+    hal_log(line);
+    if (t.burn_at == FC_NO_FAULT_INJECTION) return;
+    fmt_init(&f, line, sizeof line);
+    fmt_str(&f, "timed: injected overrun: the period of k=");
+    fmt_u32(&f, t.burn_at);
+    fmt_str(&f, " burns ");
+    fmt_u32(&f, t.burn_instructions);
+    fmt_str(&f, " instructions before its step");
+    hal_log(line);
+}
+#endif
+
 dpc_t g_controller;  // static storage: the firmware owns it, the library never allocates
 // Static: a few KiB, off the stack. Its construction cannot throw on the target (built
 // without exceptions); on the host, running out of memory before main() may end the run.
@@ -158,9 +199,20 @@ int main(int argc, char **argv) {
         hal_log(dpc_status_str(init));
         return kExitBadSetup;
     }
+    hal_sim_airframe_drop_states(s.drop_states_at, s.drop_states);
     const fc_loop_options_t options = {s.steps, study_reference, &g_study, lead, s.log_rows, s.inject_nan_at};
     fc_loop_stats_t stats;
+#if defined(FC_TIMED)
+    const fc_timed_options_t timed = {FC_CORE_CLOCK_MHZ, FC_BURN_AT, FC_BURN_INSTRUCTIONS};
+    log_timed_banner(timed);
+    fc_deadline_t monitor;
+    fc_timed_run(&g_controller, &options, &timed, &stats, &monitor);
+    fc_loop_report(&stats);
+    fc_deadline_report(&monitor, hal_cycle_unit(), timed.clock_mhz);
+    if (stats.rejected == 0 && monitor.overruns != 0) return FC_EXIT_OVERRUN;
+#else
     fc_loop_run(&g_controller, &options, &stats);
     fc_loop_report(&stats);
+#endif
     return stats.rejected == 0 ? 0 : FC_EXIT_REJECTED;
 }

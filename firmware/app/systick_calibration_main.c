@@ -11,33 +11,20 @@
 #include "hal/hal.h"
 #include "hal_mps2/cortex_m.h"
 #include "hal_mps2/cycle_counter.h"
+#include "hal_mps2/spin.h"
 #include "hal/fmt.h"
 
 #define LOOP_ITERATIONS 2000000u
 #define LONG_LOOP_ITERATIONS 400000000u
 
-/* 2 * iterations instructions: subs + a taken bne per iteration (the last one falls
- * through), plus the mov; asm so that the compiler cannot change the count. */
-static void spin(uint32_t iterations)
-{
-    __asm__ volatile(
-        "mov r0, %0\n"
-        "1:\n\t"
-        "subs r0, r0, #1\n\t"
-        "bne 1b\n\t"
-        :
-        : "r"(iterations)
-        : "r0", "cc");
-}
-
-/* Ticks for spin(iterations), less the cost of one reading. */
+/* Ticks for hal_mps2_spin(iterations), less the cost of one reading. */
 static uint32_t measure_ticks(uint32_t iterations)
 {
     /* The same reading twice with nothing between: the overhead of one measurement. */
     const uint32_t e0 = hal_mps2_systick_ticks();
     const uint32_t e1 = hal_mps2_systick_ticks();
     const uint32_t t0 = hal_mps2_systick_ticks();
-    spin(iterations);
+    hal_mps2_spin(iterations);
     const uint32_t t1 = hal_mps2_systick_ticks();
     return (t1 - t0) - (e1 - e0);
 }
@@ -75,7 +62,7 @@ static int check_factor(const char *label, uint32_t iterations)
 static int check_monotonic_across_wrap(void)
 {
     const uint32_t wrap = CM_SYST_MAX_RELOAD + 1u;
-    while (hal_mps2_systick_ticks() < wrap - 2000u) spin(1000u);
+    while (hal_mps2_systick_ticks() < wrap - 2000u) hal_mps2_spin(1000u);
     uint32_t previous = hal_mps2_systick_ticks();
     uint32_t reads = 0;
     uint32_t largest_step = 0;

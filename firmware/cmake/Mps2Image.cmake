@@ -27,13 +27,15 @@ function(mps2_add_image name)
   set_property(GLOBAL APPEND PROPERTY MPS2_IMAGES ${name})
 endfunction()
 
-# mps2_add_qemu_test(<test> <image> [STATUS <n>] [REGEX <re>] [TIMEOUT <s>])
+# mps2_add_qemu_test(<test> <image> [SLEEP_OFF] [STATUS <n>] [REGEX <re>] [TIMEOUT <s>])
 #
 # Runs <image> under QEMU and passes iff QEMU's exit status (the guest's semihosting exit
 # status) is STATUS (default 0) and, if given, the output matches REGEX. The QEMU command
-# line is CMAKE_CROSSCOMPILING_EMULATOR, from the toolchain file.
+# line is CMAKE_CROSSCOMPILING_EMULATOR, from the toolchain file; SLEEP_OFF adds
+# -icount sleep=off, for images that idle in WFI: the idle virtual time is skipped instead
+# of waited for in real time.
 function(mps2_add_qemu_test test image)
-  cmake_parse_arguments(PARSE_ARGV 2 arg "" "STATUS;REGEX;TIMEOUT" "")
+  cmake_parse_arguments(PARSE_ARGV 2 arg "SLEEP_OFF" "STATUS;REGEX;TIMEOUT" "")
   if(NOT DEFINED arg_STATUS)
     set(arg_STATUS 0)
   endif()
@@ -41,7 +43,11 @@ function(mps2_add_qemu_test test image)
     set(arg_TIMEOUT 60)
   endif()
   # The emulator list travels as one |-separated argument: a ; would split it.
-  string(REPLACE ";" "|" emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
+  set(emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
+  if(arg_SLEEP_OFF)
+    string(REPLACE ";shift=0;" ";shift=0,sleep=off;" emulator "${emulator}")
+  endif()
+  string(REPLACE ";" "|" emulator "${emulator}")
   add_test(NAME ${test}
            COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${emulator}" "-DELF=$<TARGET_FILE:${image}>"
                    "-DSTATUS=${arg_STATUS}" "-DREGEX=${arg_REGEX}" "-DTIMEOUT=${arg_TIMEOUT}"

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "fc_log.h"
 #include "hal/fmt.h"
 #include "hal/hal.h"
 
@@ -58,40 +59,60 @@ void log_rejection(uint32_t k, dpc_status_t s) {
 
 }  // namespace
 
-extern "C" void fc_loop_run(dpc_t *controller, const fc_loop_options_t *options, fc_loop_stats_t *stats) {
+extern "C" void fc_loop_stats_init(fc_loop_stats_t *stats) {
     *stats = fc_loop_stats_t{};
     stats->first_rejection = DPC_OK;
     stats->step_cost_min = UINT32_MAX;
     stats->checksum = 2166136261u;
-    for (uint32_t tick = 0; tick < options->steps; ++tick) {
-        float x[6], u[3];
-        hal_read_state(x);
-        const uint32_t k = hal_sample_index();
-        if (k == options->inject_nan_at) x[1] = NAN;
-        float x_ref[6];
-        options->reference(options->reference_context, k + options->lead_steps, x_ref);
+}
 
-        const uint32_t t0 = hal_cycle_counter();
-        const dpc_status_t s = dpc_step(controller, x, x_ref, nullptr, u);
-        const uint32_t cost = hal_cycle_counter() - t0;
+extern "C" void fc_period_control(dpc_t *controller, const fc_loop_options_t *options, fc_period_t *period) {
+    hal_read_state(period->x);
+    period->k = hal_sample_index();
+    period->bridged = hal_state_missing();
+    if (period->k == options->inject_nan_at) period->x[1] = NAN;
+    float x_ref[6];
+    options->reference(options->reference_context, period->k + options->lead_steps, x_ref);
 
-        hal_write_actuators(u);  // on a rejection u is the safe command
-        if (s != DPC_OK) {
-            if (stats->rejected++ == 0) {
-                stats->first_rejection = s;
-                stats->first_rejected_at = k;
-            }
-            log_rejection(k, s);
-            dpc_reset(controller);  // its input history no longer matches the rotor
+    const uint32_t t0 = hal_cycle_counter();
+    period->status = period->bridged != 0 ? dpc_step_dropout(controller, x_ref, nullptr, period->u)
+                                          : dpc_step(controller, period->x, x_ref, nullptr, period->u);
+    period->cost = hal_cycle_counter() - t0;
+
+    hal_write_actuators(period->u);  // on a rejection u is the safe command
+}
+
+extern "C" void fc_period_record(dpc_t *controller, const fc_loop_options_t *options, const fc_period_t *period,
+                                 fc_loop_stats_t *stats) {
+    const uint32_t k = period->k;
+    const float *x = period->x;
+    const float *u = period->u;
+    const uint32_t cost = period->cost;
+    if (period->status != DPC_OK) {
+        if (stats->rejected++ == 0) {
+            stats->first_rejection = period->status;
+            stats->first_rejected_at = k;
         }
-        stats->step_cost_min = cost < stats->step_cost_min ? cost : stats->step_cost_min;
-        stats->step_cost_max = cost > stats->step_cost_max ? cost : stats->step_cost_max;
-        stats->step_cost_sum += cost;
-        for (int i = 0; i < 6; ++i) stats->checksum = fnv1a(stats->checksum, x[i]);
-        for (int i = 0; i < 3; ++i) stats->checksum = fnv1a(stats->checksum, u[i]);
-        if (options->log_rows != 0) log_row(k, x, u);
-        for (int i = 0; i < 6; ++i) stats->x_final[i] = x[i];
-        ++stats->steps;
+        log_rejection(k, period->status);
+        dpc_reset(controller);  // its input history no longer matches the rotor
+    }
+    if (period->bridged != 0) ++stats->bridged;
+    stats->step_cost_min = cost < stats->step_cost_min ? cost : stats->step_cost_min;
+    stats->step_cost_max = cost > stats->step_cost_max ? cost : stats->step_cost_max;
+    stats->step_cost_sum += cost;
+    for (int i = 0; i < 6; ++i) stats->checksum = fnv1a(stats->checksum, x[i]);
+    for (int i = 0; i < 3; ++i) stats->checksum = fnv1a(stats->checksum, u[i]);
+    if (options->log_rows != 0) log_row(k, x, u);
+    for (int i = 0; i < 6; ++i) stats->x_final[i] = x[i];
+    ++stats->steps;
+}
+
+extern "C" void fc_loop_run(dpc_t *controller, const fc_loop_options_t *options, fc_loop_stats_t *stats) {
+    fc_loop_stats_init(stats);
+    for (uint32_t tick = 0; tick < options->steps; ++tick) {
+        fc_period_t period;
+        fc_period_control(controller, options, &period);
+        fc_period_record(controller, options, &period, stats);
         hal_wait_tick();
     }
 }
@@ -109,6 +130,10 @@ extern "C" void fc_loop_report(const fc_loop_stats_t *stats) {
         fmt_i32(&f, stats->first_rejection);
         fmt_str(&f, " at ");
         fmt_u32(&f, stats->first_rejected_at);
+    }
+    if (stats->bridged != 0) {
+        fmt_str(&f, " bridged ");
+        fmt_u32(&f, stats->bridged);
     }
     hal_log(line);
 
@@ -130,14 +155,6 @@ extern "C" void fc_loop_report(const fc_loop_stats_t *stats) {
     }
     hal_log(line);
 
-    fmt_init(&f, line, sizeof line);
-    fmt_str(&f, "dpc_step cost [");
-    fmt_str(&f, hal_cycle_unit());
-    fmt_str(&f, "] min ");
-    fmt_u32(&f, stats->steps != 0 ? stats->step_cost_min : 0);
-    fmt_str(&f, " max ");
-    fmt_u32(&f, stats->step_cost_max);
-    fmt_str(&f, " mean ");
-    fmt_u32(&f, stats->steps != 0 ? static_cast<uint32_t>(stats->step_cost_sum / stats->steps) : 0);
-    hal_log(line);
+    fc_log_min_max_mean("dpc_step cost", hal_cycle_unit(), stats->step_cost_min, stats->step_cost_max,
+                        stats->step_cost_sum, stats->steps);
 }

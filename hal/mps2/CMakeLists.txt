@@ -1,11 +1,12 @@
 # hal_mps2: the board half of hal.h on QEMU's mps2 boards (console, exit, cycle counter)
-# plus raw semihosting. The simulated airframe (hal_init, hal_read_state, ...) is in
+# plus raw semihosting and TIMER0, the control-loop tick. The simulated airframe (hal_init, hal_read_state, ...) is in
 # hal/sim, the formatting helpers in hal/common.
 option(HAL_MPS2_USE_DWT "hal_cycle_counter from DWT CYCCNT (silicon) instead of SysTick (QEMU -icount)" OFF)
 
 add_library(hal_mps2 STATIC
   src/semihosting.c
   src/console.c
+  src/cmsdk_timer.c
   src/cycle_counter_systick.c
   src/cycle_counter_dwt.c)
 add_library(hal::mps2 ALIAS hal_mps2)

@@ -22,6 +22,7 @@ void DebugMon_Handler(void) BOARD_WEAK_ALIAS;
 void PendSV_Handler(void) BOARD_WEAK_ALIAS;
 void SysTick_Handler(void) BOARD_WEAK_ALIAS;
 void Irq_Handler(void) BOARD_WEAK_ALIAS;
+void CMSDK_TIMER0_Handler(void) BOARD_WEAK_ALIAS;
 
 /* The report runs on a stack of its own: the faulting one may be overflowed or corrupt,
  * and the report never returns to it. */
@@ -56,10 +57,11 @@ typedef union {
     void *stack_top;
 } board_vector_t;
 
-/* 16 system entries, then the 32 external interrupts QEMU's mps2 NVIC has. None is
- * enabled by this code; a stray one lands in the report rather than in garbage. */
+/* 16 system entries, then the 32 external interrupts QEMU's mps2 NVIC has. Only TIMER0's
+ * (8) is ever enabled, by the timed images; a stray one lands in the report rather than
+ * in garbage. */
 #define IRQ4 {Irq_Handler}, {Irq_Handler}, {Irq_Handler}, {Irq_Handler}
-#define IRQ32 IRQ4, IRQ4, IRQ4, IRQ4, IRQ4, IRQ4, IRQ4, IRQ4
+#define IRQ32 IRQ4, IRQ4, {CMSDK_TIMER0_Handler}, {Irq_Handler}, {Irq_Handler}, {Irq_Handler}, IRQ4, IRQ4, IRQ4, IRQ4, IRQ4
 
 __attribute__((section(".isr_vector"), used)) const board_vector_t board_vectors[16 + 32] = {
     {.stack_top = __stack_top},

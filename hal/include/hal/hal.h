@@ -25,6 +25,10 @@ extern "C" {
 /** x(k): [phi theta psi] in rad, [p q r] in rad/s. */
 void hal_read_state(float x[6]);
 
+/** Nonzero if the state estimator has no fresh x(k) this period (a dropped sensor sample):
+ *  the loop then bridges the period with dpc_step_dropout instead of dpc_step. */
+int hal_state_missing(void);
+
 /** u(k): lateral cyclic [rad], longitudinal cyclic [rad], tail-rotor thrust [N]. Latched
  *  until the next tick; it reaches the rotor h samples later. */
 void hal_write_actuators(const float u[3]);

@@ -27,6 +27,11 @@
 #define CM_SHCSR_USGFAULTENA (1u << 18)   /* UsageFault handler instead of HardFault */
 #define CM_CPACR_CP10_CP11_FULL (0xFu << 20) /* FPU (CP10, CP11) usable at any privilege */
 
+/* NVIC: external interrupts 0..31 */
+#define CM_NVIC_ISER0 CM_REG(0xE000E100u) /* set-enable */
+#define CM_NVIC_ICER0 CM_REG(0xE000E180u) /* clear-enable */
+#define CM_NVIC_ICPR0 CM_REG(0xE000E280u) /* clear-pending */
+
 /* SysTick: 24-bit down counter */
 #define CM_SYST_CSR CM_REG(0xE000E010u) /* control and status */
 #define CM_SYST_RVR CM_REG(0xE000E014u) /* reload value */

@@ -1,0 +1,32 @@
+# cmake -DNM=<nm> -DLIB=<archive> [-DEXPECT=<symbol>] -P check_no_static_state.cmake
+# Static or global state in an archive: a data symbol (nm types b B d D g G s S c C v V u,
+# i.e. .bss, .data, small data, common, weak or unique objects). Without EXPECT, fails
+# naming every such symbol; with EXPECT, the check of the check: fails unless it finds
+# that symbol among them.
+execute_process(COMMAND "${NM}" "${LIB}" RESULT_VARIABLE rc OUTPUT_VARIABLE symbols ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${NM} failed on ${LIB}: ${err}")
+endif()
+string(REPLACE "\n" ";" lines "${symbols}")
+set(found "")
+set(object "")
+foreach(line IN LISTS lines)
+  if(line MATCHES "^(.+):$")
+    set(object "${CMAKE_MATCH_1}")
+  elseif(line MATCHES "^[0-9a-fA-F]+ ([bBdDgGsScCvVu]) ([^ ]+)$")
+    list(APPEND found "${object}: ${CMAKE_MATCH_1} ${CMAKE_MATCH_2}")
+  endif()
+endforeach()
+if(DEFINED EXPECT)
+  list(FILTER found INCLUDE REGEX " ${EXPECT}$")
+  if(NOT found)
+    message(FATAL_ERROR "the check found no data symbol ${EXPECT} in ${LIB}")
+  endif()
+  message("the check finds ${found}")
+  return()
+endif()
+if(found)
+  list(JOIN found "\n  " found)
+  message(FATAL_ERROR "static or global state in ${LIB}:\n  ${found}")
+endif()
+message("no static or global state in ${LIB}")

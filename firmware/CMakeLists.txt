@@ -173,6 +173,12 @@ foreach(drill short long)
   fc_add_same_trajectory_test(${image}_late_command ${image} fc_scenario_dropout 6)
 endforeach()
 
+# Two controllers in two contexts (one stepped in TIMER0's handler, one in thread mode
+# under it) each compute the bits of a run alone.
+mps2_add_image(isr_contexts SOURCES app/isr_contexts_main.cpp LIBRARIES dpc::dpc hal::fmt)
+mps2_add_qemu_test(isr_contexts isr_contexts SLEEP_OFF TIMEOUT 120
+                   REGEX "isr_contexts: isr steps 2000 match 1 thread steps 2000 match 1 preempted [1-9][0-9]* rejected 0")
+
 # No static or global state in libdpc (so nothing shared between two controllers in two
 # contexts), and the check of the check: it does find hal_mps2's SysTick wrap counter.
 set(fc_state_check "${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_no_static_state.cmake")

@@ -62,6 +62,12 @@ set_tests_properties(campaign_shards_merge PROPERTIES TIMEOUT 600)
 # Long runs and determinism (10^7 steps): its own executable, a few seconds in Release.
 # Labelled long: it repeats the unit tests' code paths 10^7 times. (The sanitizer preset
 # runs the unit, heap-ban and command-line tests only: CMakePresets.json.)
+# The timer-driven loop's deadline monitor (firmware/loop/fc_deadline.h), on synthetic times.
+add_executable(fc_deadline_tests test_main.cpp test_deadline_monitor.cpp)
+target_link_libraries(fc_deadline_tests PRIVATE fc_deadline hal::host doctest::doctest)
+dpc_set_warnings(fc_deadline_tests)
+add_test(NAME deadline_monitor COMMAND fc_deadline_tests)
+
 add_executable(dpc_long_tests test_main.cpp test_long_run.cpp)
 target_link_libraries(dpc_long_tests PRIVATE dpc_study doctest::doctest)
 dpc_set_warnings(dpc_long_tests)

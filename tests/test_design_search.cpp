@@ -47,7 +47,7 @@ TEST_CASE("a search on a tiny budget records every design it visits") {
     s.latin_hypercube_samples = 3;
     s.compass_max_evaluations = 0;
     const dd::SearchResult r = dd::robust_search(paper, paper, corrected, dd::PlantFamily{}, dd::Requirements{}, s);
-    // The study's numbers (README): proposed 0.2141 / 0.2269 / 0.0279, corrected 1.8098 / 0.6272 / 0.9742.
+    // The study's numbers (docs/paper-study.md): proposed 0.2141 / 0.2269 / 0.0279, corrected 1.8098 / 0.6272 / 0.9742.
     CHECK(r.reference_plain.rms_deg[0] == doctest::Approx(0.2141).epsilon(3e-4));
     CHECK(r.reference_plain.rms_deg[2] == doctest::Approx(0.0279).epsilon(2e-3));
     CHECK(r.comparison_plain.rms_deg[0] == doctest::Approx(1.8098).epsilon(3e-4));

@@ -30,7 +30,7 @@ const char *const kUsageHead =
     "runs all five controllers into DIR/<controller>/, writes DIR/comparison.{md,csv} and the\n"
     "figures DIR/fig*.png.\n"
     "\n"
-    "  --config FILE      study file (JSON, see README \"Scenario files\"); read first, the\n"
+    "  --config FILE      study file (JSON, see docs/studies.md); read first, the\n"
     "                     other flags override it wherever they stand\n"
     "  --controller C     controller mode: ";
 const char *const kUsageTail =

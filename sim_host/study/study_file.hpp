@@ -2,7 +2,7 @@
 // sums of terms or as CSV tables. Reading is strict and complete before anything runs: an
 // unknown key, a wrong type, an out-of-range value, a missing required key, a matrix of the
 // wrong shape or a bad CSV line is a one-line message naming the key (or the CSV file and
-// line). The schema is documented in README.md ("Scenario files"). Host only.
+// line). The schema is documented in docs/studies.md ("Scenario files"). Host only.
 #pragma once
 
 #include <memory>

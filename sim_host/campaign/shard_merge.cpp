@@ -10,6 +10,7 @@
 #include <fstream>
 #include <map>
 
+#include "sim/mode_names.hpp"
 #include "sim/paper_study.hpp"
 #include "whole_number.hpp"
 
@@ -66,20 +67,16 @@ bool parse_real(const std::string &s, double &v) {
     return errno == 0 && end == s.c_str() + s.size() && !std::isnan(v);
 }
 
-bool mode_from(const std::string &name, Mode &m) {
-    for (int i = 0; is_valid_mode(i); ++i)
-        if (name == mode_name(static_cast<Mode>(i))) {
-            m = static_cast<Mode>(i);
-            return true;
-        }
-    return false;
-}
-
 std::string mode_list(const std::vector<Mode> &modes, size_t from = 0) {
     std::string list;
     for (size_t i = from; i < modes.size(); ++i) list += (list.empty() ? "" : ",") + std::string(mode_name(modes[i]));
     return list;
 }
+
+// Where each field stands in a row: the positions in kRunsCsvColumns, which line 2 of every
+// shard must equal (checked before any row is read).
+constexpr size_t kRunColumn = 0, kModeColumn = 1, kFirstDrawColumn = 2, kDelayErrorColumn = 9,
+                 kNoiseSeedColumn = 10, kBoundedColumn = 11, kFirstRmsColumn = 12;
 
 /// Checks one data row against the run it must be (`expected_run`, `expected_mode`, whose
 /// draws are `draw`) and reads its outcome into `r`: "" or what is wrong.
@@ -89,11 +86,11 @@ std::string read_row(const std::vector<std::string> &f, const std::vector<std::s
     if (f.size() != columns.size())
         return "expected " + std::to_string(columns.size()) + " fields, got " + std::to_string(f.size());
     long long run = 0;
-    if (!parse_whole_number(f[0], 0, spec.runs - 1, run))
+    if (!parse_whole_number(f[kRunColumn], 0, spec.runs - 1, run))
         return "run: expected a run index in 0.." + std::to_string(spec.runs - 1) + " (runs=" +
-               std::to_string(spec.runs) + " on line 1), got '" + f[0] + "'";
+               std::to_string(spec.runs) + " on line 1), got '" + f[kRunColumn] + "'";
     Mode mode = Mode::Proposed;
-    if (!mode_from(f[1], mode)) return "mode: unknown controller '" + f[1] + "'";
+    if (!mode_from_name(f[kModeColumn], mode)) return "mode: unknown controller '" + f[kModeColumn] + "'";
     if (run != expected_run || mode != expected_mode)
         return "run " + std::to_string(run) + " " + mode_name(mode) + " where run " + std::to_string(expected_run) +
                " " + mode_name(expected_mode) + " belongs (the rows go by run, each run once, its controllers in "
@@ -101,24 +98,26 @@ std::string read_row(const std::vector<std::string> &f, const std::vector<std::s
     const std::string not_drawn = " is not run " + std::to_string(run) + "'s draw of seed " + std::to_string(spec.seed);
     const double drawn[] = {draw.Ixx_factor, draw.Iyy_factor, draw.Izz_factor, draw.Ixz_factor,
                             draw.S_factor,   draw.gamma_factor, draw.mass_kg};
-    for (size_t c = 2; c < 2 + std::size(drawn); ++c) {
+    for (size_t c = kFirstDrawColumn; c < kFirstDrawColumn + std::size(drawn); ++c) {
         double v = 0;
         if (!parse_real(f[c], v)) return columns[c] + ": expected a number, got '" + f[c] + "'";
-        if (v != drawn[c - 2]) return columns[c] + " = " + f[c] + not_drawn;
+        if (v != drawn[c - kFirstDrawColumn]) return columns[c] + " = " + f[c] + not_drawn;
     }
     long long delay_error = 0;
-    if (!parse_whole_number(f[9], -spec.delay_error_max, spec.delay_error_max, delay_error) ||
+    if (!parse_whole_number(f[kDelayErrorColumn], -spec.delay_error_max, spec.delay_error_max, delay_error) ||
         delay_error != draw.delay_error)
-        return columns[9] + " = " + f[9] + not_drawn;
+        return columns[kDelayErrorColumn] + " = " + f[kDelayErrorColumn] + not_drawn;
     unsigned long long noise_seed = 0;
-    if (!parse_unsigned(f[10], noise_seed) || noise_seed != draw.noise_seed) return columns[10] + " = " + f[10] + not_drawn;
+    if (!parse_unsigned(f[kNoiseSeedColumn], noise_seed) || noise_seed != draw.noise_seed)
+        return columns[kNoiseSeedColumn] + " = " + f[kNoiseSeedColumn] + not_drawn;
     long long bounded = 0;
-    if (!parse_whole_number(f[11], 0, 1, bounded)) return columns[11] + ": expected 0 or 1, got '" + f[11] + "'";
+    if (!parse_whole_number(f[kBoundedColumn], 0, 1, bounded))
+        return columns[kBoundedColumn] + ": expected 0 or 1, got '" + f[kBoundedColumn] + "'";
     r.draw = draw;
     r.mode = mode;
     r.bounded = bounded == 1;
     for (size_t a = 0; a < 3; ++a) {
-        const size_t c = 12 + a;
+        const size_t c = kFirstRmsColumn + a;
         double v = 0;
         // an unbounded run's RMS is infinite by definition (campaign.hpp), a bounded one's finite
         if (!parse_real(f[c], v) || (r.bounded ? !(std::isfinite(v) && v >= 0) : v != HUGE_VAL))
@@ -156,7 +155,7 @@ std::string campaign_from_runs_csv_header(const std::string &header, CampaignSpe
     c.modes.clear();
     for (const std::string &name : split(value["modes"], ',')) {
         Mode m = Mode::Proposed;
-        if (!mode_from(name, m)) return "modes=" + value["modes"] + ": unknown controller '" + name + "'";
+        if (!mode_from_name(name, m)) return "modes=" + value["modes"] + ": unknown controller '" + name + "'";
         c.modes.push_back(m);
     }
     c.runs = static_cast<long>(runs);

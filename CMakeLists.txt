@@ -56,6 +56,10 @@ add_subdirectory(hal)       # the loop's boundary: host stub or mps2 board, plus
 add_subdirectory(firmware)  # the flight-control loop; on the target also the images and their tests
 if(NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(sim_host)
+  include(DpcPython)
+  if(DPC_PYTHON)
+    add_subdirectory(python)  # the dpc Python package over libdpc and the study library
+  endif()
   if(DPC_BUILD_TESTS)
     add_subdirectory(tests)
   endif()

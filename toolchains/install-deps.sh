@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   cmake g++ make libeigen3-dev doctest-dev nlohmann-json3-dev  # host build and tests
   python3 python3-numpy python3-matplotlib             # figures
+  python3-dev pybind11-dev python3-pybind11 python3-pytest  # the dpc Python package and its tests (python/)
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib  # Cortex-M builds
   qemu-system-arm                                      # firmware-in-the-loop on emulated M7/M4
   valgrind                                             # host instruction counts (benchmarks)

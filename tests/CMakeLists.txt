@@ -94,3 +94,16 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/design_cli/design_cli_tests.cmake)
 # The benchmark gate's comparison rules on fabricated figures (no QEMU, a second).
 add_test(NAME bench_gate
          COMMAND "${DPC_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/bench_gate/test_bench_gate.py" "${PROJECT_SOURCE_DIR}")
+
+# The dpc Python package (python/): pytest in tests/python with the interpreter the module is
+# built for, importing it from the build folder; then from an installed prefix.
+if(DPC_PYTHON)
+  add_test(NAME python
+           COMMAND "${Python_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/python")
+  set_tests_properties(python PROPERTIES TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;DPC_SIM=$<TARGET_FILE:dpc_sim>;MPLBACKEND=Agg")
+  add_test(NAME python_install
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/python/install_and_import.sh" "${CMAKE_BINARY_DIR}"
+                   "${CMAKE_BINARY_DIR}/python_prefix" "${Python_EXECUTABLE}")
+  set_tests_properties(python_install PROPERTIES TIMEOUT 300)
+endif()

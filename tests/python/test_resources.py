@@ -1,0 +1,70 @@
+"""Long use: a million steps without memory growth; simulate releases the GIL."""
+
+import threading
+import time
+
+import numpy as np
+
+import dpc
+from conftest import SCENARIOS, f32
+
+PAGE = 4096
+RSS_BOUND_BYTES = 256 * 1024  # far below a leak of even 1 byte a step (1 MB over the loop)
+
+
+def rss_bytes():
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * PAGE
+
+
+def test_a_million_steps_do_not_grow_the_process():
+    ctl = dpc.Controller(dpc.paper_config())
+    x = x_ref = f32(np.zeros(6))  # hover at trim: an open loop stays finite for ever
+    for _ in range(10_000):  # allocator pools and caches warm
+        ctl.step(x, x_ref)
+        ctl.telemetry()
+    before = rss_bytes()
+    for _ in range(1_000_000):
+        ctl.step(x, x_ref)
+    after = rss_bytes()
+    assert ctl.telemetry()["steps"] == 1_010_000
+    assert after - before <= RSS_BOUND_BYTES, (before, after)
+
+
+def test_simulate_releases_the_gil():
+    """While one thread is inside simulate, another runs Python: with the GIL held it could not
+    tick at all during the call."""
+    study = dpc.load_study(SCENARIOS / "step_sequence.json")
+    dpc.simulate(study)
+    window, ticks, done = [], [], threading.Event()
+
+    def run():
+        start = time.perf_counter()
+        window.append(dpc.simulate(study, controller="proposed"))
+        window.extend((start, time.perf_counter()))
+        done.set()
+
+    worker = threading.Thread(target=run)
+    worker.start()
+    while not done.is_set():
+        ticks.append(time.perf_counter())
+    worker.join()
+    result, start, end = window
+    inside = [t for t in ticks if start < t < end]
+    assert end - start > 0.01
+    assert len(inside) > 1000, (len(inside), end - start)
+    assert np.array_equal(result.x, dpc.simulate(study).x)
+
+
+def test_threads_simulate_at_once_and_agree():
+    study = dpc.paper_study()
+    modes = ["proposed", "dob-hold", "corrected", "classic"]
+    results = {}
+    threads = [threading.Thread(target=lambda m=m: results.__setitem__(m, dpc.simulate(study, controller=m)))
+               for m in modes]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for m in modes:
+        assert np.array_equal(results[m].u, dpc.simulate(study, controller=m).u), m

@@ -16,6 +16,7 @@ nav:
   - Design: design.md
   - Robustness: robustness.md
   - The C API: c-api.md
+  - Python: python.md
   - Firmware: firmware.md
   - Performance: performance.md
   - Verification: verification.md

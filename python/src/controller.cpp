@@ -91,6 +91,18 @@ void bind_controller(py::module_ &m) {
                 return float_array(u, {3});
             },
             "dpc_safe_command: the command a rejected step returns")
+        .def(
+            "_native_steps",
+            [](Controller &c, py::handle x, py::handle x_ref, long n) {
+                // The benchmark's baseline: n steps with no Python in between.
+                float xs[6], refs[6], u[3] = {0, 0, 0};
+                read_floats(x, "x", {6}, xs);
+                read_floats(x_ref, "x_ref", {6}, refs);
+                dpc_status_t s = DPC_OK;
+                for (long i = 0; i < n && s == DPC_OK; ++i) s = dpc_step(&c.ctl, xs, refs, nullptr, u);
+                return result(s, "Controller._native_steps", u);
+            },
+            py::arg("x"), py::arg("x_ref"), py::arg("n"))
         .def_property_readonly("config", [](const Controller &c) { return c.config; }, "A copy of the configuration")
         .def_property_readonly(
             "reference_lead",

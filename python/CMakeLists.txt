@@ -28,9 +28,20 @@ function(dpc_pic_twin target twin)
   get_target_property(_links ${target} LINK_LIBRARIES)
   if(_links)
     # The twins link each other, never the non-PIC originals.
-    list(TRANSFORM _links REPLACE "^(dpc::dpc|dpc)$" "dpc_py_dpc")
-    list(TRANSFORM _links REPLACE "^dpc_study$" "dpc_py_study")
-    target_link_libraries(${twin} PUBLIC ${_links})
+    set(_twin_links "")
+    foreach(_link IN LISTS _links)
+      if(TARGET "${_link}")
+        get_target_property(_aliased "${_link}" ALIASED_TARGET)
+        if(_aliased)
+          set(_link "${_aliased}")
+        endif()
+        if(TARGET "${_link}_pic")
+          set(_link "${_link}_pic")
+        endif()
+      endif()
+      list(APPEND _twin_links "${_link}")
+    endforeach()
+    target_link_libraries(${twin} PUBLIC ${_twin_links})
   endif()
   get_target_property(_public_includes ${target} INTERFACE_INCLUDE_DIRECTORIES)
   if(_public_includes)
@@ -38,17 +49,20 @@ function(dpc_pic_twin target twin)
   endif()
 endfunction()
 
-# Imported targets are seen only where they were found: the study library links this one.
+# Imported targets are seen only where they were found: the study library and the design
+# engine link these.
 find_package(nlohmann_json 3.11 REQUIRED)
+find_package(Threads REQUIRED)
 
-dpc_pic_twin(dpc dpc_py_dpc)
-dpc_pic_twin(dpc_study dpc_py_study)
-dpc_pic_twin(dpc_sim_cli dpc_py_sim_cli)
+# Each after what it links: <target>_pic links the twins of its libraries.
+foreach(_library dpc dpc_study dpc_sim_cli dpc_designlib dpc_design_tool)
+  dpc_pic_twin(${_library} ${_library}_pic)
+endforeach()
 
 # NO_EXTRAS: no link-time optimization, so the module links the twins' code as compiled.
 pybind11_add_module(_dpc MODULE NO_EXTRAS src/module.cpp src/float_input.cpp src/errors.cpp src/config.cpp src/controller.cpp
-                                src/study.cpp)
-target_link_libraries(_dpc PRIVATE dpc_py_dpc dpc_py_sim_cli dpc_py_study Python::NumPy)
+                                src/study.cpp src/design.cpp)
+target_link_libraries(_dpc PRIVATE dpc_pic dpc_sim_cli_pic dpc_study_pic dpc_design_tool_pic dpc_designlib_pic Python::NumPy)
 dpc_set_warnings(_dpc)
 set(DPC_PYTHON_PACKAGE_DIR "${CMAKE_CURRENT_BINARY_DIR}/dpc")
 set_target_properties(_dpc PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${DPC_PYTHON_PACKAGE_DIR}")

@@ -1,7 +1,8 @@
 """dpc: the delay-compensating predictive controller from Python.
 
 Over the C API (float, what firmware links): Config, paper_config, Controller, delay_steps.
-Over the study engine (double, host side): load_study, study_from_dict, paper_study, simulate.
+Over the study engine (double, host side): load_study, study_from_dict, paper_study, simulate;
+over the design engine: design, margins.
 Float inputs: a float32 array is taken as is; float64, integer arrays and lists only when every
 value is exactly a float32 (else ValueError naming the argument). See docs/python.md.
 """
@@ -11,7 +12,7 @@ import os
 
 from . import _dpc
 from ._errors import *  # noqa: F401,F403  the per-status classes
-from ._errors import Error, StudyError
+from ._errors import DesignError, Error, StudyError
 
 Config = _dpc.Config
 Controller = _dpc.Controller
@@ -58,3 +59,15 @@ def simulate(study, controller=None, precision="float"):
     "float" (libdpc, the C API) or "double" (the C++ core). The GIL is released while it runs.
     A configuration the controller rejects raises the status's Error with dpc_sim's message."""
     return Simulation(_dpc.simulate(study, controller, precision))
+
+
+def design(path):
+    """The design file's made design (gains by LQR and observer placement where it asks) as a
+    Study: what dpc_design --study writes. DesignError with dpc_design's message if refused."""
+    return _dpc.design(os.fspath(path))
+
+
+def margins(path):
+    """The exact margins and flying qualities of a design file's design, in every mode: the dict
+    of dpc_design --report (keys "margins" and its modes). Releases the GIL while it computes."""
+    return json.loads(_dpc.margins_json(os.fspath(path)))

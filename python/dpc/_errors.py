@@ -20,6 +20,10 @@ class StudyError(ValueError):
     """A study file or dict that the study reader refuses; the message is dpc_sim --config's."""
 
 
+class DesignError(ValueError):
+    """A design file that dpc_design refuses, or a design it cannot make; dpc_design's message."""
+
+
 # DPC_ERR_<NAME> = code -> <Name>Error, a subclass of Error.
 _STATUS_NAMES = {
     -1: "NULL_POINTER", -2: "NOT_INITIALIZED", -3: "SAMPLE_PERIOD", -4: "DELAY_RANGE",

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""The paper study from Python: load it, simulate two controllers, plot their tracking error.
+"""The paper study from Python: load it, simulate two controllers, plot their tracking error;
+then the delay margins of a design whose gains the design engine makes.
 
     PYTHONPATH=build/python /usr/bin/python3 python/examples/paper_study.py docs/figures/python/paper_tracking_error.png
 """
@@ -41,6 +42,10 @@ def main(figure_path):
     figure_path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(figure_path, dpi=90)
     print(f"wrote {figure_path}")
+
+    report = dpc.margins(SOURCE_DIR / "sim_host" / "design" / "designs" / "lqr.json")
+    lo, hi = report["margins"]["proposed"]["delay_samples"]
+    print(f"lqr design, proposed: stable for a true delay of h{lo:+.3g} .. h{hi:+.3g} samples")
 
 
 if __name__ == "__main__":

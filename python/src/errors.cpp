@@ -15,10 +15,18 @@ void raise_status(dpc_status_t status, const std::string &where, const float *sa
     throw py::error_already_set();
 }
 
-void raise_study_error(const std::string &message) {
-    const py::object error = py::module_::import("dpc._errors").attr("StudyError")(message);
+namespace {
+
+[[noreturn]] void raise_named(const char *exception, const std::string &message) {
+    const py::object error = py::module_::import("dpc._errors").attr(exception)(message);
     PyErr_SetObject(py::type::handle_of(error).ptr(), error.ptr());
     throw py::error_already_set();
 }
+
+}  // namespace
+
+void raise_study_error(const std::string &message) { raise_named("StudyError", message); }
+
+void raise_design_error(const std::string &message) { raise_named("DesignError", message); }
 
 }  // namespace dpc::python

@@ -21,4 +21,7 @@ namespace py = pybind11;
 /// Raises dpc.StudyError (a ValueError) with the study reader's message.
 [[noreturn]] void raise_study_error(const std::string &message);
 
+/// Raises dpc.DesignError (a ValueError) with dpc_design's message.
+[[noreturn]] void raise_design_error(const std::string &message);
+
 }  // namespace dpc::python

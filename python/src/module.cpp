@@ -12,4 +12,5 @@ PYBIND11_MODULE(_dpc, m) {
     dpc::python::bind_config(m);
     dpc::python::bind_controller(m);
     dpc::python::bind_study(m);
+    dpc::python::bind_design(m);
 }

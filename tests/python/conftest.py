@@ -1,11 +1,15 @@
-"""Fixtures of the dpc package's tests. ctest sets DPC_SIM (the dpc_sim of the same build)
-and PYTHONPATH (the build's python/); run by hand from the source tree:
-    PYTHONPATH=build/python DPC_SIM=build/sim_host/dpc_sim /usr/bin/python3 -m pytest tests/python
+"""Fixtures of the dpc package's tests. ctest sets DPC_SIM (the dpc_sim of the same build),
+DPC_DESIGN (its dpc_design) and PYTHONPATH (the build's python/); run by hand from the source
+tree:
+    PYTHONPATH=build/python DPC_SIM=build/sim_host/dpc_sim DPC_DESIGN=build/sim_host/design/dpc_design \
+        /usr/bin/python3 -m pytest tests/python
 """
 
 import os
 import pathlib
 import subprocess
+import threading
+import time
 
 import numpy as np
 import pytest
@@ -14,16 +18,26 @@ SOURCE_DIR = pathlib.Path(__file__).resolve().parents[2]
 SCENARIOS = SOURCE_DIR / "sim_host" / "scenarios"
 
 
-@pytest.fixture(scope="session")
-def dpc_sim():
-    path = os.environ.get("DPC_SIM", str(SOURCE_DIR / "build" / "sim_host" / "dpc_sim"))
-    assert os.access(path, os.X_OK), f"no dpc_sim at {path} (set DPC_SIM)"
+def tool_path(variable, build_relative):
+    """The command named by the environment variable, else the one in the source tree's build/."""
+    path = os.environ.get(variable, str(SOURCE_DIR / "build" / build_relative))
+    assert os.access(path, os.X_OK), f"no such command {path} (set {variable})"
     return path
 
 
-def run_dpc_sim(dpc_sim, *args):
-    """dpc_sim's exit status, stdout and stderr."""
-    p = subprocess.run([dpc_sim, *args], capture_output=True, text=True, check=False)
+@pytest.fixture(scope="session")
+def dpc_sim():
+    return tool_path("DPC_SIM", "sim_host/dpc_sim")
+
+
+@pytest.fixture(scope="session")
+def dpc_design():
+    return tool_path("DPC_DESIGN", "sim_host/design/dpc_design")
+
+
+def run_tool(tool, *args):
+    """A command's exit status, stdout and stderr."""
+    p = subprocess.run([tool, *args], capture_output=True, text=True, check=False)
     return p.returncode, p.stdout, p.stderr
 
 
@@ -37,3 +51,26 @@ def read_csv_exact(path):
 
 def f32(values):
     return np.asarray(values, dtype=np.float32)
+
+
+def call_while_ticking(call):
+    """Runs call() in a thread while this one runs Python, and returns (result, largest_gap,
+    seconds): the longest time inside the call in which this thread did not run. A call that
+    holds the GIL from start to end stops this thread for all of it, bar a switch interval
+    (5 ms) at either end; one that releases it, for no longer than the OS deschedules it."""
+    window, ticks, done = [], [], threading.Event()
+
+    def run():
+        start = time.perf_counter()
+        window.append(call())
+        window.extend((start, time.perf_counter()))
+        done.set()
+
+    worker = threading.Thread(target=run)
+    worker.start()
+    while not done.is_set():
+        ticks.append(time.perf_counter())
+    worker.join()
+    result, start, end = window
+    inside = [start] + [t for t in ticks if start < t < end] + [end]
+    return result, max(b - a for a, b in zip(inside, inside[1:])), end - start

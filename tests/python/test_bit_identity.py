@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import dpc
-from conftest import SCENARIOS, read_csv_exact, run_dpc_sim
+from conftest import SCENARIOS, read_csv_exact, run_tool
 
 TRAJECTORY = {"x": 2, "x_d": 8, "u": 14, "d": 17, "dhat": 20, "dpred": 23}  # first column of each
 PREDICTION = {"chi": 2, "xp": 8}
@@ -27,7 +27,7 @@ def assert_columns_equal(run, values, columns):
 ])
 def test_simulate_matches_dpc_sim_csv(dpc_sim, tmp_path, study_file, controller, precision):
     path = SCENARIOS / study_file
-    rc, _, err = run_dpc_sim(dpc_sim, "--config", str(path), "--controller", controller, "--precision", precision,
+    rc, _, err = run_tool(dpc_sim, "--config", str(path), "--controller", controller, "--precision", precision,
                              "--out", str(tmp_path))
     assert rc == 0, err
     run = dpc.simulate(dpc.load_study(path), controller=controller, precision=precision)
@@ -50,7 +50,7 @@ def test_the_default_controller_is_the_studys_own():
 
 
 def test_the_paper_study_is_dpc_sims_default(dpc_sim, tmp_path):
-    rc, _, err = run_dpc_sim(dpc_sim, "--out", str(tmp_path))
+    rc, _, err = run_tool(dpc_sim, "--out", str(tmp_path))
     assert rc == 0, err
     _, trajectory = read_csv_exact(tmp_path / "trajectory.csv")
     run = dpc.simulate(dpc.paper_study())

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import dpc
-from conftest import SCENARIOS, f32, run_dpc_sim
+from conftest import SCENARIOS, f32, run_tool
 
 ZERO6 = f32(np.zeros(6))
 MAX = np.finfo(np.float32).max
@@ -142,7 +142,7 @@ def test_delay_steps_raises_its_status(status, error, delay_s):
 def test_a_study_file_is_refused_with_dpc_sims_message(dpc_sim, tmp_path):
     path = tmp_path / "bad.json"
     path.write_text(json.dumps({"controller": {"omega0": 0.35}}))
-    rc, _, err = run_dpc_sim(dpc_sim, "--config", str(path), "--out", str(tmp_path / "out"))
+    rc, _, err = run_tool(dpc_sim, "--config", str(path), "--out", str(tmp_path / "out"))
     assert rc == 2
     with pytest.raises(dpc.StudyError) as caught:
         dpc.load_study(path)
@@ -163,7 +163,7 @@ def test_a_study_the_controller_rejects_raises_with_dpc_sims_message(dpc_sim, tm
     study["controller"]["K"] = [[0.0] * 6] * 3
     path = tmp_path / "unstable.json"
     path.write_text(json.dumps(study))
-    rc, _, err = run_dpc_sim(dpc_sim, "--config", str(path), "--out", str(tmp_path / "out"))
+    rc, _, err = run_tool(dpc_sim, "--config", str(path), "--out", str(tmp_path / "out"))
     assert rc == 2
     with pytest.raises(dpc.ClosedLoopUnstableError) as caught:
         dpc.simulate(dpc.load_study(path))

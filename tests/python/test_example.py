@@ -13,5 +13,5 @@ def test_the_paper_study_example_runs(tmp_path):
                        capture_output=True, text=True, env=dict(os.environ), check=False)
     assert p.returncode == 0, p.stderr
     lines = p.stdout.splitlines()
-    assert [line.split()[0] for line in lines] == ["proposed", "classic", "wrote"]
+    assert [line.split()[0] for line in lines] == ["proposed", "classic", "wrote", "lqr"]
     assert figure.stat().st_size > 10_000 and figure.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

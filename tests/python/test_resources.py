@@ -1,12 +1,11 @@
 """Long use: a million steps without memory growth; simulate releases the GIL."""
 
 import threading
-import time
 
 import numpy as np
 
 import dpc
-from conftest import SCENARIOS, f32
+from conftest import SCENARIOS, call_while_ticking, f32
 
 PAGE = 4096
 RSS_BOUND_BYTES = 256 * 1024  # far below a leak of even 1 byte a step (1 MB over the loop)
@@ -32,28 +31,16 @@ def test_a_million_steps_do_not_grow_the_process():
 
 
 def test_simulate_releases_the_gil():
-    """While one thread is inside simulate, another runs Python: with the GIL held it could not
-    tick at all during the call."""
-    study = dpc.load_study(SCENARIOS / "step_sequence.json")
-    dpc.simulate(study)
-    window, ticks, done = [], [], threading.Event()
-
-    def run():
-        start = time.perf_counter()
-        window.append(dpc.simulate(study, controller="proposed"))
-        window.extend((start, time.perf_counter()))
-        done.set()
-
-    worker = threading.Thread(target=run)
-    worker.start()
-    while not done.is_set():
-        ticks.append(time.perf_counter())
-    worker.join()
-    result, start, end = window
-    inside = [t for t in ticks if start < t < end]
-    assert end - start > 0.01
-    assert len(inside) > 1000, (len(inside), end - start)
+    study = dpc.study_from_dict({"steps": 500_000})  # the paper study over 5000 s: about 0.2 s
+    result, gap, seconds = call_while_ticking(lambda: dpc.simulate(study, controller="proposed"))
+    assert gap < seconds / 2, (gap, seconds)
     assert np.array_equal(result.x, dpc.simulate(study).x)
+
+
+def test_the_gil_test_tells_a_call_that_holds_it():
+    ctl, zero = dpc.Controller(dpc.paper_config()), f32(np.zeros(6))
+    _, gap, seconds = call_while_ticking(lambda: ctl._native_steps(zero, zero, 1_000_000))  # holds the GIL
+    assert gap > seconds / 2, (gap, seconds)
 
 
 def test_threads_simulate_at_once_and_agree():

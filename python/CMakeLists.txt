@@ -55,14 +55,16 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(Threads REQUIRED)
 
 # Each after what it links: <target>_pic links the twins of its libraries.
-foreach(_library dpc dpc_study dpc_sim_cli dpc_designlib dpc_design_tool)
+foreach(_library dpc dpc_study dpc_sim_cli dpc_designlib dpc_design_tool dpc_campaign_lib)
   dpc_pic_twin(${_library} ${_library}_pic)
 endforeach()
 
 # NO_EXTRAS: no link-time optimization, so the module links the twins' code as compiled.
 pybind11_add_module(_dpc MODULE NO_EXTRAS src/module.cpp src/float_input.cpp src/errors.cpp src/config.cpp src/controller.cpp
-                                src/study.cpp src/design.cpp)
-target_link_libraries(_dpc PRIVATE dpc_pic dpc_sim_cli_pic dpc_study_pic dpc_design_tool_pic dpc_designlib_pic Python::NumPy)
+                                src/study.cpp src/design.cpp
+                                src/campaign.cpp)
+target_link_libraries(_dpc PRIVATE dpc_pic dpc_sim_cli_pic dpc_study_pic dpc_design_tool_pic dpc_designlib_pic
+                                   dpc_campaign_lib_pic Python::NumPy)
 dpc_set_warnings(_dpc)
 set(DPC_PYTHON_PACKAGE_DIR "${CMAKE_CURRENT_BINARY_DIR}/dpc")
 set_target_properties(_dpc PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${DPC_PYTHON_PACKAGE_DIR}")

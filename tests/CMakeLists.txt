@@ -101,7 +101,7 @@ if(DPC_PYTHON)
   add_test(NAME python
            COMMAND "${Python_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/python")
   set_tests_properties(python PROPERTIES TIMEOUT 300
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;DPC_SIM=$<TARGET_FILE:dpc_sim>;DPC_DESIGN=$<TARGET_FILE:dpc_design>;MPLBACKEND=Agg")
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;DPC_SIM=$<TARGET_FILE:dpc_sim>;DPC_DESIGN=$<TARGET_FILE:dpc_design>;DPC_CAMPAIGN=$<TARGET_FILE:dpc_campaign>;MPLBACKEND=Agg")
   add_test(NAME python_install
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/python/install_and_import.sh" "${CMAKE_BINARY_DIR}"
                    "${CMAKE_BINARY_DIR}/python_prefix" "${Python_EXECUTABLE}")

@@ -2,7 +2,7 @@
 
 Over the C API (float, what firmware links): Config, paper_config, Controller, delay_steps.
 Over the study engine (double, host side): load_study, study_from_dict, paper_study, simulate;
-over the design engine: design, margins.
+over the design engine: design, margins; the Monte Carlo campaign: campaign.
 Float inputs: a float32 array is taken as is; float64, integer arrays and lists only when every
 value is exactly a float32 (else ValueError naming the argument). See docs/python.md.
 """
@@ -71,3 +71,11 @@ def margins(path):
     """The exact margins and flying qualities of a design file's design, in every mode: the dict
     of dpc_design --report (keys "margins" and its modes). Releases the GIL while it computes."""
     return json.loads(_dpc.margins_json(os.fspath(path)))
+
+
+def campaign(study, runs=1000, seed=1, threads=0, precision="float"):
+    """The Monte Carlo campaign of dpc_campaign over `study` (its steps as they are): a dict of
+    numpy arrays, one row per run and mode in runs.csv's order and columns (run, mode, the draws,
+    bounded, rms_deg (N, 3) for rms_phi/theta/psi_deg), and "header", runs.csv's first line.
+    threads=0: every core. The GIL is released while it flies."""
+    return _dpc.campaign(study, runs, seed, threads, precision)

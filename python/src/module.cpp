@@ -13,4 +13,5 @@ PYBIND11_MODULE(_dpc, m) {
     dpc::python::bind_controller(m);
     dpc::python::bind_study(m);
     dpc::python::bind_design(m);
+    dpc::python::bind_campaign(m);
 }

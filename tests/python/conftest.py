@@ -1,8 +1,7 @@
-"""Fixtures of the dpc package's tests. ctest sets DPC_SIM (the dpc_sim of the same build),
-DPC_DESIGN (its dpc_design) and PYTHONPATH (the build's python/); run by hand from the source
-tree:
-    PYTHONPATH=build/python DPC_SIM=build/sim_host/dpc_sim DPC_DESIGN=build/sim_host/design/dpc_design \
-        /usr/bin/python3 -m pytest tests/python
+"""Fixtures of the dpc package's tests. ctest sets PYTHONPATH (the build's python/) and
+DPC_SIM, DPC_DESIGN, DPC_CAMPAIGN (the commands of the same build); by hand from the source
+tree, where the commands default to build/'s:
+    PYTHONPATH=build/python /usr/bin/python3 -m pytest tests/python
 """
 
 import os

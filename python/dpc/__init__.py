@@ -73,9 +73,21 @@ def margins(path):
     return json.loads(_dpc.margins_json(os.fspath(path)))
 
 
-def campaign(study, runs=1000, seed=1, threads=0, precision="float"):
+def campaign(study, runs=1000, seed=1, threads=0, precision="float", shard=None):
     """The Monte Carlo campaign of dpc_campaign over `study` (its steps as they are): a dict of
     numpy arrays, one row per run and mode in runs.csv's order and columns (run, mode, the draws,
     bounded, rms_deg (N, 3) for rms_phi/theta/psi_deg), and "header", runs.csv's first line.
+    shard=(I, N) flies only slice I of N, the runs dpc_campaign --shard I/N flies.
     threads=0: every core. The GIL is released while it flies."""
-    return _dpc.campaign(study, runs, seed, threads, precision)
+    index, count = (0, 1) if shard is None else _shard_pair(shard)
+    return _dpc.campaign(study, runs, seed, threads, precision, index, count)
+
+
+def _shard_pair(shard):
+    try:
+        index, count = shard
+        if int(index) != index or int(count) != count:
+            raise TypeError
+    except (TypeError, ValueError):
+        raise ValueError(f"shard: expected (I, N) with 0 <= I < N, got {shard!r}") from None
+    return int(index), int(count)

@@ -24,9 +24,12 @@ py::array_t<T> record_column(const std::vector<RunRecord> &records, Field field)
 }
 
 py::dict campaign(const sim::LoadedStudy &study, long runs, std::uint64_t seed, unsigned threads,
-                  const std::string &precision) {
+                  const std::string &precision, long shard, long shards) {
     if (runs < 1 || runs > 10000000L)
         throw py::value_error("runs: expected 1 <= runs <= 10000000, got " + std::to_string(runs));
+    if (shards < 1 || shards > 1000000L || shard < 0 || shard >= shards)
+        throw py::value_error("shard: expected (I, N) with 0 <= I < N <= 1000000, got (" + std::to_string(shard) + ", " +
+                              std::to_string(shards) + ")");
     if (precision != "float" && precision != "double")
         throw py::value_error("precision: expected float or double, got '" + precision + "'");
     sim::CampaignSpec spec;
@@ -39,7 +42,8 @@ py::dict campaign(const sim::LoadedStudy &study, long runs, std::uint64_t seed, 
     std::vector<RunRecord> records;
     {
         py::gil_scoped_release unlocked;
-        records = sim::run_campaign(spec, 0, runs, workers);
+        const sim::ShardRuns slice = sim::shard_runs(runs, shard, shards);
+        records = sim::run_campaign(spec, slice.first, slice.last, workers);
     }
     py::dict d;
     d["run"] = record_column<std::int64_t>(records, [](const RunRecord &r) { return r.draw.index; });
@@ -69,7 +73,7 @@ py::dict campaign(const sim::LoadedStudy &study, long runs, std::uint64_t seed, 
 
 void bind_campaign(py::module_ &m) {
     m.def("campaign", &campaign, py::arg("study"), py::arg("runs") = 1000, py::arg("seed") = 1,
-          py::arg("threads") = 0, py::arg("precision") = "float");
+          py::arg("threads") = 0, py::arg("precision") = "float", py::arg("shard") = 0, py::arg("shards") = 1);
 }
 
 }  // namespace dpc::python

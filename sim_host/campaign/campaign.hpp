@@ -74,6 +74,15 @@ RunRecord fly(const CampaignSpec &spec, const RunDraw &draw, Mode mode);
 /// Called after each run, from the worker that flew it: runs done so far, and of how many.
 using CampaignProgress = std::function<void(long done, long total)>;
 
+/// The runs [first, last) of slice `shard` of `shards` (0 <= shard < shards) of a campaign of
+/// `runs`: [shard runs / shards, (shard + 1) runs / shards), so that the slices cover every run once.
+struct ShardRuns {
+    long first, last;
+};
+inline ShardRuns shard_runs(long runs, long shard, long shards) {
+    return {runs * shard / shards, runs * (shard + 1) / shards};
+}
+
 /// Runs [first, last) of the campaign in every mode, on `threads` threads (0: every core),
 /// ordered by run index then mode. The same records whatever the thread count.
 std::vector<RunRecord> run_campaign(const CampaignSpec &spec, long first, long last, unsigned threads,

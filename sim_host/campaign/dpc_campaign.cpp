@@ -205,7 +205,8 @@ int main(int argc, char **argv) {
         std::fprintf(stderr, "dpc_campaign: error: cannot create %s: %s\n", out.c_str(), ec.message().c_str());
         return kExitWriteFailed;
     }
-    const long first = spec.runs * shard / shards, last = spec.runs * (shard + 1) / shards;
+    const ShardRuns slice = shard_runs(spec.runs, shard, shards);
+    const long first = slice.first, last = slice.last;
     const unsigned workers = threads > 0 ? static_cast<unsigned>(threads) : std::max(1u, std::thread::hardware_concurrency());
     const auto t0 = std::chrono::steady_clock::now();
     std::mutex report;

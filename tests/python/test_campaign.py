@@ -50,3 +50,23 @@ def test_a_bad_campaign_is_refused_naming_the_argument():
         dpc.campaign(dpc.paper_study(), runs=0)
     with pytest.raises(ValueError, match=r"^precision: expected float or double, got 'half'$"):
         dpc.campaign(dpc.paper_study(), runs=1, precision="half")
+
+
+def test_campaign_shards_cover_the_campaign_once(dpc_campaign, tmp_path):
+    study = dpc.study_from_dict({"steps": 400})
+    whole = dpc.campaign(study, runs=5, seed=7, threads=1)
+    parts = [dpc.campaign(study, runs=5, seed=7, threads=1, shard=(i, 3)) for i in range(3)]
+    for key in ["run", "mode", "noise_seed", "bounded"] + COLUMNS:
+        assert np.array_equal(np.concatenate([p[key] for p in parts]), whole[key]), key
+    assert np.array_equal(np.concatenate([p["rms_deg"] for p in parts]), whole["rms_deg"])
+    rc, _, err = run_tool(dpc_campaign, "--runs", "5", "--seed", "7", "--steps", "400", "--threads", "1",
+                          "--shard", "1/3", "--no-plots", "--out", str(tmp_path))
+    assert rc == 0, err
+    rows = (tmp_path / "runs.csv").read_text().splitlines()[2:]
+    assert parts[1]["run"].tolist() == [int(row.split(",")[0]) for row in rows]
+
+
+@pytest.mark.parametrize("shard", [(3, 3), (-1, 2), (0, 0), (0.5, 2), "1/2", 3])
+def test_campaign_refuses_a_shard_outside_its_campaign(shard):
+    with pytest.raises(ValueError, match=r"^shard: expected \(I, N\) with 0 <= I < N"):
+        dpc.campaign(dpc.study_from_dict({"steps": 400}), runs=5, shard=shard)

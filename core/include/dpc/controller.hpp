@@ -318,6 +318,7 @@ private:
 
     /// dob-hold (section 4): dhat(k) held over the whole horizon adds (sum_{i<h} A^i B) dhat(k)
     /// to the prediction.
+    // cppcheck-suppress constParameter ; xp is written through Eigen's operator(), which cppcheck does not parse
     DPC_ALWAYS_INLINE static void add_held_estimate(const Constants &c, const VecU &dhat, VecX &xp) {
         if (!holds_estimate(c.mode)) return;
         Scalar held[NX];

@@ -40,8 +40,11 @@ std::string InputLoopResponse::build(const Design &design, const TruePlant &plan
     design_ = design;
     plant_ = plant;
     A_i_B_.clear();
-    walk_input_powers(design.A, design.B, design.delay_steps, [this](int, const MatXU &A_i_B) { A_i_B_.push_back(A_i_B); });
-    horizon_sum_ = horizon_input_sum(design.A, design.B, design.delay_steps);
+    horizon_sum_.setZero();
+    walk_input_powers(design.A, design.B, design.delay_steps, [this](int, const MatXU &A_i_B) {
+        A_i_B_.push_back(A_i_B);
+        horizon_sum_ += A_i_B;
+    });
     A_h_ = state_power(design.A, design.delay_steps);
     const int terms = design.predictor_order + 1;
     DisturbancePredictor<double, 3, kDesignMaxOrder> predictor;

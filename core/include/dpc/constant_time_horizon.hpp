@@ -82,8 +82,8 @@ public:
     /// A^h and the held-input sum are formed exactly as by DirectHorizon (the same bits).
     void configure(const MatXX &A, const MatXU &B, int delay_steps) {
         h_ = delay_steps;
-        horizon_input_sum_ = dpc::horizon_input_sum(A, B, h_);
-        A_h_B_ = walk_input_powers(A, B, h_, [](int, const MatXU &) {});
+        horizon_input_sum_.setZero();
+        A_h_B_ = walk_input_powers(A, B, h_, [this](int, const MatXU &A_i_B) { horizon_input_sum_ += A_i_B; });
         A_h_ = state_power(A, h_);
     }
 

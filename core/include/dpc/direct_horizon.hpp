@@ -33,8 +33,11 @@ public:
     void configure(const MatXX &A, const MatXU &B, int delay_steps) {
         h_ = delay_steps;
         for (MatXU &entry : table_) entry.setZero();  // entries i >= h are never read; kept defined
-        walk_input_powers(A, B, h_, [this](int i, const MatXU &A_i_B) { table_[i] = A_i_B; });
-        horizon_input_sum_ = dpc::horizon_input_sum(A, B, h_);
+        horizon_input_sum_.setZero();
+        walk_input_powers(A, B, h_, [this](int i, const MatXU &A_i_B) {
+            table_[i] = A_i_B;
+            horizon_input_sum_ += A_i_B;
+        });
         A_h_ = state_power(A, h_);
     }
 

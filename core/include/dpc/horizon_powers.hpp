@@ -22,15 +22,6 @@ Eigen::Matrix<Scalar, NX, NU> walk_input_powers(const Eigen::Matrix<Scalar, NX, 
     return A_i_B;
 }
 
-/// sum_{i<h} A^i B: the response to an input held over the whole horizon.
-template <typename Scalar, int NX, int NU>
-Eigen::Matrix<Scalar, NX, NU> horizon_input_sum(const Eigen::Matrix<Scalar, NX, NX> &A,
-                                                const Eigen::Matrix<Scalar, NX, NU> &B, int delay_steps) {
-    Eigen::Matrix<Scalar, NX, NU> sum = Eigen::Matrix<Scalar, NX, NU>::Zero();
-    walk_input_powers(A, B, delay_steps, [&sum](int, const Eigen::Matrix<Scalar, NX, NU> &A_i_B) { sum += A_i_B; });
-    return sum;
-}
-
 /// Calls visit(p, A^p) for p = 1 .. delay_steps, in that order, and returns A^h (I at h = 0).
 template <typename Scalar, int NX, typename Visit>
 Eigen::Matrix<Scalar, NX, NX> walk_state_powers(const Eigen::Matrix<Scalar, NX, NX> &A, int delay_steps,

@@ -93,9 +93,6 @@ public:
         typename Observer::State observer;
         typename Predictor::State predictor[2];  ///< current and spare, see step()
         unsigned predictor_current = 0;
-        RingBuffer<VecU, Capacity> net_input;      ///< u(j) + M_d, j = k-1, k-2, ...
-        RingBuffer<VecU, Capacity> horizon_input;  ///< w(j) = u(j) + M_d + Dhat(j) (Dhat only in proposed)
-        RingBuffer<VecX, Capacity> predictions;    ///< xp(j)
         typename Horizon::State horizon[2] = {};   ///< the horizon sum's own state, current and spare (empty: direct form)
         unsigned horizon_current = 0;
         VecX filtered_error[2];                    ///< e_f(k-1) and a spare, see step() (used if p > 0)
@@ -104,6 +101,12 @@ public:
         VecX state_used;       ///< the state the last accepted step used (measured or bridged)
         VecU input_acting;     ///< u(k-h) + M_d at that step: the input acting on the plant then
         std::uint32_t dropouts = 0;  ///< consecutive bridged steps up to the last accepted one
+        // The histories last: every field above then sits within the 1 KB reach of a float
+        // load's or store's offset from the State's address, which saves the step an address
+        // computation per access (about 50 instructions on a Cortex-M7).
+        RingBuffer<VecU, Capacity> net_input;      ///< u(j) + M_d, j = k-1, k-2, ...
+        RingBuffer<VecU, Capacity> horizon_input;  ///< w(j) = u(j) + M_d + Dhat(j) (Dhat only in proposed)
+        RingBuffer<VecX, Capacity> predictions;    ///< xp(j)
     };
 
     // The object API: one controller object holding its Constants and State.
@@ -307,8 +310,7 @@ private:
         const State &s = state_;
         if (predicts_disturbance(c.mode)) {
             typename Predictor::State &next = state_.predictor[predictor_next];
-            c.predictor.update(s.predictor[s.predictor_current], dhat, Dhat, next);
-            probe += nonfinite_probe(next);
+            probe += c.predictor.update(s.predictor[s.predictor_current], dhat, Dhat, next);
         } else if (holds_estimate(c.mode)) {
             Dhat = dhat;
         } else {

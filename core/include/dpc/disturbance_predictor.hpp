@@ -6,10 +6,11 @@
 //   a_j = C(r+1, j+1) omega0^(j+1)                         (all eigenvalues of A_p: 1 - omega0 T)
 //   Dhat_i(k) = dhat_i(k+h | k) = dhat_i(k) + C_p (xihat(k+1) - xihat(k)),  C_p[j] = T^j C(h, j+1)
 //
-// The order r is a runtime value up to the compile-time MaxOrder. Columns above r carry
-// zero coefficients and stay exactly zero, so the result equals an order-r predictor bit
-// for bit while the cost is always that of MaxOrder: the step's operation count does not
-// depend on the configuration.
+// The order r is a runtime value up to the compile-time MaxOrder. A step computes and
+// writes the r + 1 terms of the configured order only (a configuration, not data: the
+// same operations at every step of a controller); the terms above r are never written, so
+// they stay exactly zero as initial_state leaves them, and the cost of a step is that of
+// its order.
 #pragma once
 
 #include "dpc/compiler.hpp"
@@ -39,6 +40,7 @@ public:
     /// order <= h - 2 where the predictor is used, 0 < omega0 T < 2.
     void configure(Scalar sample_period_s, int delay_steps, int order, Scalar omega0_rad_s) {
         T_ = sample_period_s;
+        order_ = order;
         Scalar omega_power = Scalar(1), T_power = Scalar(1);
         for (int j = 0; j < kTerms; ++j) {
             omega_power *= omega0_rad_s;
@@ -56,31 +58,75 @@ public:
         return s;
     }
 
-    /// Prediction Dhat(k) = dhat(k+h|k) and the state for k+1. Real-time: fixed cost.
-    /// The terms j = 0, 1, ... are summed in that order, so padded terms add exact zeros
-    /// at the end and a padded predictor gives the bits of an unpadded one.
-    // cppcheck-suppress constParameter ; both are written through Eigen's operator(), which cppcheck does not parse
-    DPC_ALWAYS_INLINE void update(const State &xihat, const VecU &xi, VecU &prediction, State &xihat_next) const {
-        DPC_UNROLL
-        for (int i = 0; i < NU; ++i) {
-            const Scalar innovation = xi(i) - xihat(i, 0);
-            Scalar predicted = xi(i);
-            DPC_UNROLL
-            for (int j = 0; j < kTerms; ++j) {
-                Scalar delta = gain_T_(j) * innovation;  // xihat_j(k+1) - xihat_j(k)
-                if (j + 1 < kTerms) delta += T_ * xihat(i, j + 1);
-                predicted += horizon_(j) * delta;
-                xihat_next(i, j) = xihat(i, j) + delta;
-            }
-            prediction(i) = predicted;
-        }
+    /// Prediction Dhat(k) = dhat(k+h|k) and the state for k+1, whose terms above the order
+    /// are left as they are (zero). Returns the nonfinite_probe of the terms it wrote.
+    /// Real-time: the fixed cost of the configured order.
+    DPC_ALWAYS_INLINE Scalar update(const State &xihat, const VecU &xi, VecU &prediction, State &xihat_next) const {
+        return update_from<0>(xihat, xi, prediction, xihat_next);
     }
 
+    int order() const { return order_; }
     const Coeffs &gains_times_T() const { return gain_T_; }       ///< a_j T (zero above r)
     const Coeffs &horizon_coefficients() const { return horizon_; }  ///< C_p (zero above r)
 
 private:
+    /// The update of order Order if that is the configured one, else of a higher one.
+    template <int Order>
+    DPC_ALWAYS_INLINE Scalar update_from(const State &xihat, const VecU &xi, VecU &prediction,
+                                         State &xihat_next) const {
+        if constexpr (Order < MaxOrder) {
+            if (order_ != Order) return update_from<Order + 1>(xihat, xi, prediction, xihat_next);
+        }
+        return update_terms<Order + 1>(xihat, xi, prediction, xihat_next);
+    }
+
+    /// The terms j = 0 .. Terms-1, summed in that order. xihat_{Terms} is zero (the
+    /// recursion's xihat_{r+1} := 0), so the last term has no T xihat_{j+1} part. Every
+    /// coefficient and state value is read before the first write: the compiler cannot
+    /// tell that xihat_next is not xihat, and would read them again after each store.
+    template <int Terms>
+    // cppcheck-suppress constParameter ; both are written through Eigen's operator(), which cppcheck does not parse
+    DPC_ALWAYS_INLINE Scalar update_terms(const State &xihat, const VecU &xi, VecU &prediction,
+                                          State &xihat_next) const {
+        Scalar gain_T[Terms], horizon[Terms], now[NU][Terms], next[NU][Terms], predicted[NU];
+        const Scalar T = T_;
+        DPC_UNROLL
+        for (int j = 0; j < Terms; ++j) {
+            gain_T[j] = gain_T_(j);
+            horizon[j] = horizon_(j);
+        }
+        DPC_UNROLL
+        for (int i = 0; i < NU; ++i) {
+            DPC_UNROLL
+            for (int j = 0; j < Terms; ++j) now[i][j] = xihat(i, j);
+        }
+        DPC_UNROLL
+        for (int i = 0; i < NU; ++i) {
+            const Scalar innovation = xi(i) - now[i][0];
+            predicted[i] = xi(i);
+            DPC_UNROLL
+            for (int j = 0; j < Terms; ++j) {
+                Scalar delta = gain_T[j] * innovation;  // xihat_j(k+1) - xihat_j(k)
+                if (j + 1 < Terms) delta += T * now[i][j + 1];
+                predicted[i] += horizon[j] * delta;
+                next[i][j] = now[i][j] + delta;
+            }
+        }
+        Scalar probe = Scalar(0);
+        DPC_UNROLL
+        for (int i = 0; i < NU; ++i) {
+            prediction(i) = predicted[i];
+            DPC_UNROLL
+            for (int j = 0; j < Terms; ++j) {
+                xihat_next(i, j) = next[i][j];
+                probe += Scalar(0) * next[i][j];
+            }
+        }
+        return probe;
+    }
+
     Scalar T_ = Scalar(0);
+    int order_ = 0;
     Coeffs gain_T_ = Coeffs::Zero();
     Coeffs horizon_ = Coeffs::Zero();
 };

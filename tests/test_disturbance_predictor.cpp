@@ -83,7 +83,7 @@ TEST_CASE("the predictor equals MODEL.md's matrix form for every order up to the
         for (long k = 0; k < 3000; ++k) {
             const Vec3 xi(0.01 * std::sin(0.003 * k), 0.02 * std::cos(0.01 * k) + 0.001 * k, (k % 97) * 1e-3);
             Vec3 prediction;
-            Pred::State next;
+            Pred::State next = Pred::State::Zero();  // update leaves the terms above the order as they are
             pred.update(state, xi, prediction, next);
             state = next;
             for (int i = 0; i < 3; ++i) worst = std::max(worst, std::fabs(prediction(i) - axis[i].step(xi(i))));
@@ -109,7 +109,7 @@ TEST_CASE("order-r prediction is exact h steps ahead for polynomials up to degre
         double worst_exact = 0, worst_exact_abs = 0, worst_beyond = 0;
         for (long k = 0; k < 3000; ++k) {
             Vec3 p_exact, p_beyond;
-            Pred::State next;
+            Pred::State next = Pred::State::Zero();  // update leaves the terms above the order as they are
             pred.update(exact_state, Vec3::Constant(poly(exact_degree, T * k)), p_exact, next);
             exact_state = next;
             pred.update(beyond_state, Vec3::Constant(poly(beyond_degree, T * k)), p_beyond, next);
@@ -138,8 +138,8 @@ TEST_CASE("a padded predictor (MaxOrder 4 at r = 2) equals an unpadded one (MaxO
     for (long k = 0; k < 2000; ++k) {
         const Vec3 xi(std::sin(0.01 * k), std::cos(0.02 * k), 0.001 * k);
         Vec3 p4, p2;
-        DisturbancePredictor<double, 3, 4>::State n4;
-        DisturbancePredictor<double, 3, 2>::State n2;
+        DisturbancePredictor<double, 3, 4>::State n4 = DisturbancePredictor<double, 3, 4>::State::Zero();
+        DisturbancePredictor<double, 3, 2>::State n2 = DisturbancePredictor<double, 3, 2>::State::Zero();
         padded.update(s4, xi, p4, n4);
         exact.update(s2, xi, p2, n2);
         s4 = n4;
@@ -155,7 +155,7 @@ TEST_CASE("a constant input is predicted as itself (every order)") {
         Pred::State s = Pred::initial_state();
         Vec3 prediction;
         for (long k = 0; k < 20000; ++k) {
-            Pred::State next;
+            Pred::State next = Pred::State::Zero();  // update leaves the terms above the order as they are
             pred.update(s, Vec3(0.01, -0.02, 0.5), prediction, next);
             s = next;
         }

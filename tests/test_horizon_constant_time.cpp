@@ -91,8 +91,8 @@ Errors run_horizon(const MatXXd &A_d, const MatXUd &B_d, int h, long steps, std:
             Eigen::Matrix<LD, 6, 1> ref = Eigen::Matrix<LD, 6, 1>::Zero();
             for (int i = 0; i < h; ++i) ref += table[static_cast<size_t>(i)] * history->newest(i).template cast<LD>();
             VecX s_ct, s_direct;
-            ct->predict(zero, *history, state, s_ct);
-            direct->predict(zero, *history, typename Direct::State{}, s_direct);
+            ct->predict(zero, history->view(), state, s_ct);
+            direct->predict(zero, history->view(), typename Direct::State{}, s_direct);
             auto err = [&](const VecX &s) {  // an overflowed sum counts as an infinite error
                 const double d = static_cast<double>((s.template cast<LD>() - ref).cwiseAbs().maxCoeff());
                 return d == d ? d : HUGE_VAL;
@@ -105,7 +105,7 @@ Errors run_horizon(const MatXXd &A_d, const MatXUd &B_d, int h, long steps, std:
         }
         VecU w;
         for (int c = 0; c < 3; ++c) w(c) = static_cast<Scalar>(in.next());
-        ct->advance(A, B, state, *history, w, next);
+        ct->advance(A, B, state, history->newest(h - 1), w, next);
         state = next;
         naive = (A * naive + B * w - A_h_B * history->newest(h - 1)).eval();
         history->push(w);

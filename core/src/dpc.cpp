@@ -80,11 +80,13 @@ const StateStorage *storage_of(const dpc_state_t *p) {
     return static_cast<const StateStorage *>(static_cast<const void *>(p->opaque));
 }
 
-/// dpc_step's argument rules around one step call: NULL u_out, then NULL x or x_ref (the
-/// safe command), then the step on maps over the caller's arrays.
-template <typename StepFn>
-dpc_status_t checked_step(const Ctl::Constants &constants, const float x[6], const float x_ref[6], const float u_ff[3],
-                          float u_out[3], StepFn step) {
+/// The step, compiled once for dpc_step, dpc_state_step and dpc_step_dropout (on the state
+/// it bridged): its argument rules (NULL u_out, then NULL x or x_ref: the safe command), then
+/// the step on maps over the caller's arrays. Kept out of line: inlined into each caller it
+/// would be most of libdpc's size three times over.
+__attribute__((noinline)) dpc_status_t step_once(const Ctl::Constants &constants, Ctl::State &state,
+                                                 const float x[6], const float x_ref[6], const float u_ff[3],
+                                                 float u_out[3], bool bridged) {
     if (u_out == nullptr) return DPC_ERR_NULL_POINTER;
     if (x == nullptr || x_ref == nullptr) {
         store_row_major(Ctl::safe_command_of(constants), u_out);
@@ -92,8 +94,8 @@ dpc_status_t checked_step(const Ctl::Constants &constants, const float x[6], con
     }
     D::VecU ff, u;
     if (u_ff != nullptr) ff = Eigen::Map<const D::VecU>(u_ff);
-    const dpc::Status s = step(Eigen::Map<const D::VecX>(x), Eigen::Map<const D::VecX>(x_ref),
-                               u_ff != nullptr ? &ff : nullptr, u);
+    const dpc::Status s = Ctl::step_on(constants, state, Eigen::Map<const D::VecX>(x), Eigen::Map<const D::VecX>(x_ref),
+                                       u_ff != nullptr ? &ff : nullptr, u, bridged);
     store_row_major(u, u_out);
     return to_c(s);
 }
@@ -252,9 +254,7 @@ dpc_status_t dpc_step(dpc_t *self, const float x[6], const float x_ref[6], const
         clear_command(u_out);
         return found.why;
     }
-    return checked_step(ctl->constants(), x, x_ref, u_ff, u_out, [ctl](const auto &xm, const auto &rm, const D::VecU *ff, D::VecU &u) {
-        return ctl->step(xm, rm, ff, u);
-    });
+    return step_once(ctl->constants(), ctl->state(), x, x_ref, u_ff, u_out, false);
 }
 
 dpc_status_t dpc_step_dropout(dpc_t *self, const float x_ref[6], const float u_ff[3], float u_out[3]) {
@@ -271,9 +271,14 @@ dpc_status_t dpc_step_dropout(dpc_t *self, const float x_ref[6], const float u_f
     }
     D::VecU ff, u;
     if (u_ff != nullptr) ff = Eigen::Map<const D::VecU>(u_ff);
-    const dpc::Status s = ctl->step_dropout(Eigen::Map<const D::VecX>(x_ref), u_ff != nullptr ? &ff : nullptr, u);
-    store_row_major(u, u_out);
-    return to_c(s);
+    D::VecX bridged;
+    const dpc::Status s = Ctl::bridge_dropout(ctl->constants(), ctl->state(), Eigen::Map<const D::VecX>(x_ref),
+                                              u_ff != nullptr ? &ff : nullptr, bridged, u);
+    if (!dpc::ok(s)) {
+        store_row_major(u, u_out);
+        return to_c(s);
+    }
+    return step_once(ctl->constants(), ctl->state(), bridged.data(), x_ref, u_ff, u_out, true);
 }
 
 dpc_status_t dpc_telemetry(const dpc_t *self, dpc_telemetry_t *out) {
@@ -332,9 +337,7 @@ dpc_status_t dpc_state_step(const dpc_constants_t *constants, dpc_state_t *state
     }
     Ctl::State &s = storage_of(state)->state;
     const Ctl::Constants &c = *found.constants;
-    return checked_step(c, x, x_ref, u_ff, u_out, [&c, &s](const auto &xm, const auto &rm, const D::VecU *ff, D::VecU &u) {
-        return Ctl::step_state(c, s, xm, rm, ff, u);
-    });
+    return step_once(c, s, x, x_ref, u_ff, u_out, false);
 }
 
 dpc_status_t dpc_state_telemetry(const dpc_state_t *state, dpc_telemetry_t *out) {

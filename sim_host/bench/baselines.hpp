@@ -64,7 +64,7 @@ public:
         const VecU dhat = p_.L * x - z_;
         z_ = z_ + p_.L * ((p_.A - MatXX::Identity()) * x + p_.B * u_delayed + p_.B * dhat);
         VecU Dhat;
-        typename DisturbancePredictor<Scalar, 3, 4>::State next;
+        typename DisturbancePredictor<Scalar, 3, 4>::State next = xihat_;  // the terms above the order stay
         predictor_.update(xihat_, dhat, Dhat, next);
         xihat_ = next;
         // The naive part: powers of A rebuilt every step.

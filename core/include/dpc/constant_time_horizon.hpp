@@ -68,7 +68,7 @@ public:
     using VecU = typename D::VecU;
     using MatXX = typename D::MatXX;
     using MatXU = typename D::MatXU;
-    using InputHistory = RingBuffer<VecU, Capacity>;
+    using InputHistory = RingView<VecU, Capacity>;
 
     /// What a step advances: the two accumulators of the top of this file.
     struct State {  // NOLINT(bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp): the name is the index of the implicit copy of an array member, which clang-tidy 14 reports as declared here
@@ -92,7 +92,7 @@ public:
 
     /// xp = A^h x + S(k), S(k) = P + R. Real-time: NX^2 + 2 NX operations.
     template <typename StateVec>
-    DPC_ALWAYS_INLINE void predict(const StateVec &x, const InputHistory & /*inputs: S(k) holds them*/, const State &s,
+    DPC_ALWAYS_INLINE void predict(const StateVec &x, InputHistory /*inputs: S(k) holds them*/, const State &s,
                                    VecX &xp) const {
         Scalar acc[NX];
         mat_vec(A_h_, x, acc);
@@ -100,11 +100,11 @@ public:
         for (int r = 0; r < NX; ++r) xp(r) = acc[r] + (s.block[0](r) + s.block[1](r));
     }
 
-    /// next = the state of step k+1 from s (step k), given the model (A, B), the history as
-    /// step k read it (newest(0) = w(k-1), so newest(h-1) = w(k-h) leaves the window) and
-    /// the new input w(k). Writes only next (which must not be s). Real-time:
+    /// next = the state of step k+1 from s (step k), given the model (A, B), the input that
+    /// leaves the window, w(k-h) (the history's newest(h-1) as step k reads it), and the new
+    /// input w(k). Writes only next (which must not be s). Real-time:
     /// 2 NX^2 + 2 NX NU multiply-adds and NX multiplies, the twelve sums held in registers.
-    DPC_ALWAYS_INLINE void advance(const MatXX &A, const MatXU &B, const State &s, const InputHistory &inputs,
+    DPC_ALWAYS_INLINE void advance(const MatXX &A, const MatXU &B, const State &s, const VecU &leaving,
                                    const VecU &entering, State &next) const {
         const bool complete = s.filled >= h_;
         const unsigned carried = complete ? s.fresh : 1u - s.fresh;
@@ -112,7 +112,6 @@ public:
         const Scalar keep = complete ? Scalar(0) : Scalar(1);
         Scalar carried_acc[NX], fresh_acc[NX];
         mat_vec_pair(A, s.block[carried], s.block[fresh], carried_acc, fresh_acc);
-        const VecU &leaving = inputs.newest(h_ - 1);
         DPC_UNROLL
         for (int r = 0; r < NX; ++r) fresh_acc[r] *= keep;
         const Scalar *ahb = A_h_B_.data();

@@ -103,10 +103,12 @@ public:
         std::uint32_t dropouts = 0;  ///< consecutive bridged steps up to the last accepted one
         // The histories last: every field above then sits within the 1 KB reach of a float
         // load's or store's offset from the State's address, which saves the step an address
-        // computation per access (about 50 instructions on a Cortex-M7).
-        RingBuffer<VecU, Capacity> net_input;      ///< u(j) + M_d, j = k-1, k-2, ...
-        RingBuffer<VecU, Capacity> horizon_input;  ///< w(j) = u(j) + M_d + Dhat(j) (Dhat only in proposed)
-        RingBuffer<VecX, Capacity> predictions;    ///< xp(j)
+        // computation per access (about 20 instructions on a Cortex-M7). The three are pushed
+        // together, so one index serves them: a step finds the slot of an age once for all.
+        RingIndex<Capacity> history;  ///< where age 0 (j = k-1), 1, ... of the three sit
+        VecU net_input[Capacity];      ///< u(j) + M_d
+        VecU horizon_input[Capacity];  ///< w(j) = u(j) + M_d + Dhat(j) (Dhat only in proposed)
+        VecX predictions[Capacity];    ///< xp(j)
     };
 
     // The object API: one controller object holding its Constants and State.
@@ -141,6 +143,9 @@ public:
     const Predictor &predictor() const { return own_constants_.predictor; }
     const Observer &observer() const { return own_constants_.observer; }
     const Constants &constants() const { return own_constants_; }
+    /// The State, for the split API's functions on this object's pair (what step() runs).
+    State &state() { return own_state_; }
+    const State &state() const { return own_state_; }
 
     // The split API: the same operations on caller-owned Constants (const after init, so
     // they may sit in flash) and State (RAM).
@@ -176,9 +181,11 @@ public:
         s.observer = Observer::initial_state();
         s.predictor[0] = s.predictor[1] = Predictor::initial_state();
         s.predictor_current = 0;
-        s.net_input.fill(VecU::Zero());
-        s.horizon_input.fill(VecU::Zero());
-        s.predictions.fill(VecX::Zero());
+        s.history.reset();
+        for (int j = 0; j < Capacity; ++j) {
+            s.net_input[j] = s.horizon_input[j] = VecU::Zero();
+            s.predictions[j] = VecX::Zero();
+        }
         s.horizon[0] = s.horizon[1] = constants_.horizon.initial_state();
         s.horizon_current = 0;
         s.filtered_error[0] = s.filtered_error[1] = VecX::Zero();
@@ -197,16 +204,7 @@ public:
     template <typename StateVec, typename RefVec>
     static Status step_state(const Constants &constants_, State &state_, const Eigen::MatrixBase<StateVec> &x,
                              const Eigen::MatrixBase<RefVec> &x_ref, const VecU *u_ff, VecU &u_out) {
-        static_assert(StateVec::SizeAtCompileTime == NX && RefVec::SizeAtCompileTime == NX, "x and x_ref need NX entries");
-        const Constants &c = constants_;
-        if (!c.initialized) {
-            u_out.setZero();
-            return Status::NotInitialized;
-        }
-        if (!(nonfinite_probe(x) == Scalar(0))) return reject(constants_, Status::NonFiniteState, u_out);
-        if (!(nonfinite_probe(x_ref) == Scalar(0))) return reject(constants_, Status::NonFiniteReference, u_out);
-        if (u_ff != nullptr && !(nonfinite_probe(*u_ff) == Scalar(0))) return reject(constants_, Status::NonFiniteFeedforward, u_out);
-        return advance(constants_, state_, x, x_ref, u_ff, u_out, false);
+        return step_on(constants_, state_, x, x_ref, u_ff, u_out, false);
     }
 
     /// One control period without a measurement: the state is bridged by the model (see
@@ -217,6 +215,39 @@ public:
     template <typename RefVec>
     static Status step_dropout_state(const Constants &constants_, State &state_, const Eigen::MatrixBase<RefVec> &x_ref,
                                      const VecU *u_ff, VecU &u_out) {
+        VecX bridged;
+        const Status s = bridge_dropout(constants_, state_, x_ref, u_ff, bridged, u_out);
+        if (!ok(s)) return s;
+        return step_on(constants_, state_, bridged, x_ref, u_ff, u_out, true);
+    }
+
+    // The two halves of the steps above, public so that a caller can compile the step once
+    // for both (the C API does: a step's code is most of libdpc's size).
+
+    /// The step on x, measured (bridged = false) or the state bridge_dropout formed.
+    template <typename StateVec, typename RefVec>
+    DPC_ALWAYS_INLINE static Status step_on(const Constants &constants_, State &state_,
+                                            const Eigen::MatrixBase<StateVec> &x, const Eigen::MatrixBase<RefVec> &x_ref,
+                                            const VecU *u_ff, VecU &u_out, bool bridged) {
+        static_assert(StateVec::SizeAtCompileTime == NX && RefVec::SizeAtCompileTime == NX, "x and x_ref need NX entries");
+        const Constants &c = constants_;
+        if (!c.initialized) {
+            u_out.setZero();
+            return Status::NotInitialized;
+        }
+        if (!(nonfinite_probe(x) == Scalar(0))) return reject(constants_, Status::NonFiniteState, u_out);
+        if (!(nonfinite_probe(x_ref) == Scalar(0))) return reject(constants_, Status::NonFiniteReference, u_out);
+        if (u_ff != nullptr && !(nonfinite_probe(*u_ff) == Scalar(0))) return reject(constants_, Status::NonFiniteFeedforward, u_out);
+        return advance(constants_, state_, x, x_ref, u_ff, u_out, bridged);
+    }
+
+    /// The checks of a step without a measurement and the state that bridges it,
+    /// x^(k) = A x_used(k-1) + B [u(k-1-h) + M_d + dhat(k-1)]. Not Ok: u_out is what that
+    /// step returns, and nothing changed (a bridged state that is not finite is an overflow).
+    template <typename RefVec>
+    DPC_ALWAYS_INLINE static Status bridge_dropout(const Constants &constants_, const State &state_,
+                                                   const Eigen::MatrixBase<RefVec> &x_ref, const VecU *u_ff,
+                                                   VecX &bridged, VecU &u_out) {
         static_assert(RefVec::SizeAtCompileTime == NX, "x_ref needs NX entries");
         const Constants &c = constants_;
         const State &s = state_;
@@ -230,10 +261,10 @@ public:
         Scalar Ax[NX], Bw[NX];
         mat_vec(c.A, s.state_used, Ax);
         mat_vec(c.B, s.input_acting + s.last.dhat, Bw);
-        VecX bridged;
         DPC_UNROLL
         for (int r = 0; r < NX; ++r) bridged(r) = Ax[r] + Bw[r];
-        return advance(constants_, state_, bridged, x_ref, u_ff, u_out, true);
+        if (!(nonfinite_probe(bridged) == Scalar(0))) return reject(constants_, Status::StepOverflow, u_out);
+        return Status::Ok;
     }
 
     /// The command returned by a rejected step: the trim -M_d (zero net moment as modelled),
@@ -247,7 +278,8 @@ public:
     /// What the last accepted step computed (xp(k) is read back from its history).
     static Telemetry telemetry_of(const State &state_) {
         const Recorded &r = state_.last;
-        return Telemetry{r.dhat, r.dpred, r.chi, state_.predictions.newest(0), r.u, r.steps, state_.dropouts};
+        return Telemetry{r.dhat, r.dpred, r.chi, state_.predictions[state_.history.head()], r.u, r.steps,
+                         state_.dropouts};
     }
 
 private:
@@ -264,20 +296,21 @@ private:
         predict_state(c, s, x, xp);
         VecU dhat;
         typename Observer::State observer_next;
-        const VecU &input_acting = s.net_input.newest(c.h - 1);  // u(k-h) + M_d
+        const int past = s.history.slot(c.h - 1);  // of j = k-h in the histories
+        const VecU &input_acting = s.net_input[past];  // u(k-h) + M_d
         c.observer.update(s.observer, x, input_acting, dhat, observer_next);  // (3a)
         VecU Dhat;
         Scalar probe = Scalar(0);  // NaN once any result below is not finite
         const unsigned predictor_next = 1u - s.predictor_current;
         predict_disturbance(c, state_, predictor_next, dhat, Dhat, probe);
         add_held_estimate(c, dhat, xp);
-        correct_prediction(c, state_, x, xp, chi);
+        correct_prediction(c, state_, x, s.predictions[past], xp, chi);
         VecU u, net_input, horizon_input;
         apply_law(c, chi, x_ref, Dhat, u_ff, u, net_input, horizon_input, probe);
         probe += nonfinite_probe(xp) + nonfinite_probe(chi) + nonfinite_probe(horizon_input) +
                  nonfinite_probe(observer_next.z);
         const unsigned horizon_next = 1u - s.horizon_current;
-        advance_horizon_sum(c, state_, horizon_next, horizon_input, probe);
+        advance_horizon_sum(c, state_, horizon_next, s.horizon_input[past], horizon_input, probe);
         if (!(probe == Scalar(0))) return reject(c, Status::StepOverflow, u_out);
         State &w = state_;  // (3f) commit
         w.state_used = x;
@@ -299,7 +332,7 @@ private:
         if (!predicts_state(c.mode))
             xp.setZero();
         else
-            c.horizon.predict(x, s.horizon_input, s.horizon[s.horizon_current], xp);
+            c.horizon.predict(x, RingView<VecU, Capacity>{s.horizon_input, s.history}, s.horizon[s.horizon_current], xp);
     }
 
     /// (3b) the disturbance the mode lets into the prediction and the control law. The
@@ -350,19 +383,20 @@ private:
         }
     }
 
-    /// (3c) the horizon sum of the next step, from the history as this step read it and the
-    /// new input, written straight into the spare buffer like the predictor's. One probe of
+    /// (3c) the horizon sum of the next step, from the input leaving the window, w(k-h), and
+    /// the new one, written straight into the spare buffer like the predictor's. One probe of
     /// P + R covers both: a sum with an Inf or NaN term is not finite.
     DPC_ALWAYS_INLINE static void advance_horizon_sum([[maybe_unused]] const Constants &c,
                                                       [[maybe_unused]] State &state_,
                                                       [[maybe_unused]] unsigned horizon_next,
+                                                      [[maybe_unused]] const VecU &leaving,
                                                       [[maybe_unused]] const VecU &horizon_input,
                                                       [[maybe_unused]] Scalar &probe) {
         if constexpr (Horizon::has_state) {
             if (predicts_state(c.mode)) {
                 const State &s = state_;
                 typename Horizon::State &next = state_.horizon[horizon_next];
-                c.horizon.advance(c.A, c.B, s.horizon[s.horizon_current], s.horizon_input, horizon_input, next);
+                c.horizon.advance(c.A, c.B, s.horizon[s.horizon_current], leaving, horizon_input, next);
                 probe += nonfinite_probe(next.block[0] + next.block[1]);
             }
         }
@@ -373,9 +407,11 @@ private:
                                                  [[maybe_unused]] unsigned horizon_next, const VecU &net_input,
                                                  const VecU &horizon_input, const VecX &xp) {
         if (predicts_disturbance(c.mode)) w.predictor_current = predictor_next;
-        w.net_input.push(net_input);
-        w.horizon_input.push(horizon_input);
-        w.predictions.push(xp);
+        w.history.advance();
+        const int newest = w.history.head();
+        w.net_input[newest] = net_input;
+        w.horizon_input[newest] = horizon_input;
+        w.predictions[newest] = xp;
         if constexpr (Horizon::has_state) {
             if (predicts_state(c.mode)) w.horizon_current = horizon_next;
         }
@@ -395,23 +431,23 @@ private:
     /// Whether the robustness filter runs: a configuration, not data.
     static bool uses_filter(const Constants &c) { return corrects_prediction(c.mode) && c.filter_pole > Scalar(0); }
 
-    /// (3d) chi(k) = xp(k) + e_f(k). The prediction error e(k) = x(k) - xp(k-h) counts once
-    /// xp(k-h) exists; the "exists" test is a 0/1 weight rather than a branch, so steps
-    /// before and after k = h cost the same. The robustness filter
+    /// (3d) chi(k) = xp(k) + e_f(k). The prediction error e(k) = x(k) - xp(k-h), with xp(k-h)
+    /// = past_prediction, counts once xp(k-h) exists; the "exists" test is a 0/1 weight rather
+    /// than a branch, so steps before and after k = h cost the same. The robustness filter
     /// e_f(k) = p e_f(k-1) + (1 - p) e(k) starts from e_f = 0 and writes its next state into
     /// its spare buffer (state_.filtered_error, the one not current), like the predictor.
     /// With p = 0 (the paper, a configuration, not data) e_f is e itself, taken as it is, with
     /// no product by 1 - p that could change a bit (a signed zero) of the paper's controller.
     template <typename StateVec>
     DPC_ALWAYS_INLINE static void correct_prediction(const Constants &c, State &state_,
-                                                     const Eigen::MatrixBase<StateVec> &x, const VecX &xp, VecX &chi) {
+                                                     const Eigen::MatrixBase<StateVec> &x,
+                                                     const VecX &past_prediction, const VecX &xp, VecX &chi) {
         const State &s = state_;
         const int h = c.h;
         if (!predicts_state(c.mode)) {
             chi = x;
         } else if (corrects_prediction(c.mode)) {
             const Scalar have_past_prediction = s.last.steps >= static_cast<std::uint32_t>(h) ? Scalar(1) : Scalar(0);
-            const VecX &past_prediction = s.predictions.newest(h - 1);
             if (uses_filter(c)) {
                 const VecX &e_f = s.filtered_error[s.filter_current];
                 Scalar *e_f_next = state_.filtered_error[1u - s.filter_current].data();

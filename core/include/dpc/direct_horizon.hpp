@@ -23,7 +23,7 @@ public:
     using VecU = typename D::VecU;
     using MatXX = typename D::MatXX;
     using MatXU = typename D::MatXU;
-    using InputHistory = RingBuffer<VecU, Capacity>;
+    using InputHistory = RingView<VecU, Capacity>;
     /// The literal sum keeps no state of its own: the input history is all it reads.
     struct State {};
     static constexpr bool has_state = false;
@@ -44,7 +44,7 @@ public:
     /// xp = A^h x + sum_{i<h} A^i B w(k-1-i), where `horizon_inputs.newest(i)` is w(k-1-i).
     /// Real-time: h table products, walked as at most two contiguous runs.
     template <typename StateVec>
-    DPC_ALWAYS_INLINE void predict(const StateVec &x, const InputHistory &horizon_inputs, const State & /*none*/,
+    DPC_ALWAYS_INLINE void predict(const StateVec &x, InputHistory horizon_inputs, const State & /*none*/,
                                    VecX &xp) const {
         Scalar acc[NX];
         mat_vec(A_h_, x, acc);

@@ -54,12 +54,14 @@ TEST_CASE("a window splits into two runs exactly when it crosses the physical en
     CHECK(v.second_count == 0);
 }
 
-TEST_CASE("indexing is total: ages wrap modulo capacity and windows clamp") {
+TEST_CASE("indexing is total: an age outside the capacity reads the newest value, and windows clamp") {
     RingBuffer<int, 3> ring;
     ring.fill(0);
     for (int n = 1; n <= 3; ++n) ring.push(n);
-    CHECK(ring.newest(3) == ring.newest(0));
-    CHECK(ring.newest(7) == ring.newest(1));
+    CHECK(ring.newest(2) == 1);
+    CHECK(ring.newest(3) == 3);
+    CHECK(ring.newest(7) == 3);
+    CHECK(ring.newest(-1) == 3);
     CHECK(ring.window(10).first_count + ring.window(10).second_count == 3);
     CHECK(ring.window(-2).first_count + ring.window(-2).second_count == 0);
 }

@@ -34,6 +34,7 @@
 #include <limits>
 
 #include "dpc/compiler.hpp"
+#include "dpc/constant_time_kernel.hpp"
 #include "dpc/dims.hpp"
 #include "dpc/horizon_powers.hpp"
 #include "dpc/ring_buffer.hpp"
@@ -68,7 +69,6 @@ public:
     using VecU = typename D::VecU;
     using MatXX = typename D::MatXX;
     using MatXU = typename D::MatXU;
-    using InputHistory = RingView<VecU, Capacity>;
 
     /// What a step advances: the two accumulators of the top of this file.
     struct State {  // NOLINT(bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp): the name is the index of the implicit copy of an array member, which clang-tidy 14 reports as declared here
@@ -91,47 +91,29 @@ public:
     State initial_state() const { return State{{VecX::Zero(), VecX::Zero()}, 0, h_}; }
 
     /// xp = A^h x + S(k), S(k) = P + R. Real-time: NX^2 + 2 NX operations.
-    template <typename StateVec>
-    DPC_ALWAYS_INLINE void predict(const StateVec &x, InputHistory /*inputs: S(k) holds them*/, const State &s,
+    template <typename StateVec, int Slots>
+    DPC_ALWAYS_INLINE void predict(const StateVec &x, RingView<VecU, Slots> /*inputs: S(k) holds them*/, const State &s,
                                    VecX &xp) const {
-        Scalar acc[NX];
-        mat_vec(A_h_, x, acc);
-        DPC_UNROLL
-        for (int r = 0; r < NX; ++r) xp(r) = acc[r] + (s.block[0](r) + s.block[1](r));
+        horizon_predict(A_h_, x.derived(), s.block[0].data(), s.block[1].data(), xp.data());
     }
 
     /// next = the state of step k+1 from s (step k), given the model (A, B), the input that
     /// leaves the window, w(k-h) (the history's newest(h-1) as step k reads it), and the new
-    /// input w(k). Writes only next (which must not be s). Real-time:
+    /// input w(k). Writes only next (which must not be s); returns the nonfinite_probe of
+    /// P + R there (a sum with an Inf or NaN term is not finite). Real-time:
     /// 2 NX^2 + 2 NX NU multiply-adds and NX multiplies, the twelve sums held in registers.
-    DPC_ALWAYS_INLINE void advance(const MatXX &A, const MatXU &B, const State &s, const VecU &leaving,
-                                   const VecU &entering, State &next) const {
+    DPC_ALWAYS_INLINE Scalar advance(const MatXX &A, const MatXU &B, const State &s, const VecU &leaving,
+                                     const VecU &entering, State &next) const {
         const bool complete = s.filled >= h_;
         const unsigned carried = complete ? s.fresh : 1u - s.fresh;
         const unsigned fresh = 1u - carried;
         const Scalar keep = complete ? Scalar(0) : Scalar(1);
-        Scalar carried_acc[NX], fresh_acc[NX];
-        mat_vec_pair(A, s.block[carried], s.block[fresh], carried_acc, fresh_acc);
-        DPC_UNROLL
-        for (int r = 0; r < NX; ++r) fresh_acc[r] *= keep;
-        const Scalar *ahb = A_h_B_.data();
-        const Scalar *b = B.data();
-        DPC_UNROLL
-        for (int c = 0; c < NU; ++c) {
-            const Scalar out = leaving(c), in = entering(c);
-            DPC_UNROLL
-            for (int r = 0; r < NX; ++r) {
-                carried_acc[r] -= ahb[c * NX + r] * out;
-                fresh_acc[r] += b[c * NX + r] * in;
-            }
-        }
-        DPC_UNROLL
-        for (int r = 0; r < NX; ++r) {
-            next.block[carried](r) = carried_acc[r];
-            next.block[fresh](r) = fresh_acc[r];
-        }
+        const Scalar probe = horizon_advance(A, A_h_B_, B, s.block[carried].data(), s.block[fresh].data(), keep,
+                                             leaving.data(), entering.data(), next.block[carried].data(),
+                                             next.block[fresh].data());
         next.fresh = fresh;
         next.filled = complete ? 1 : s.filled + 1;
+        return probe;
     }
 
     int delay_steps() const { return h_; }

@@ -88,27 +88,36 @@ public:
         VecU u;
         std::uint32_t steps = 0;
     };
+    /// What one accepted step leaves for the next, apart from the histories. A State holds
+    /// two: a step writes the spare one as it goes, and accepting the step makes it current,
+    /// so that a rejected step changes nothing and an accepted one copies nothing. A field
+    /// that a mode does not use is not written by its steps (and not read).
+    struct Latest {
+        typename Observer::State observer;
+        typename Predictor::State predictor;  ///< xihat (modes that predict the disturbance)
+        typename Horizon::State horizon = {};  ///< the horizon sum's own state (empty: direct form)
+        VecX filtered_error;                  ///< e_f (when the robustness filter runs)
+        Recorded recorded;
+        VecX state_used;       ///< the state the step used (measured or bridged)
+        std::uint32_t dropouts = 0;  ///< consecutive bridged steps up to that one
+    };
+    /// The histories hold one slot more than the delay capacity: the spare one, which no step
+    /// reads (they reach back Capacity - 1 pushes at most), is where a step writes its
+    /// values; accepting the step makes it the newest. (So after a step the input that acted
+    /// on the plant during it, u(k-h) + M_d, is still there, at age h: bridging reads it.)
+    static constexpr int kHistorySlots = Capacity + 1;
     /// What a step advances (and reset rewinds).
     struct State {  // NOLINT(bugprone-reserved-identifier,cert-dcl37-c,cert-dcl51-cpp): the name is the index of the implicit copy of an array member, which clang-tidy 14 reports as declared here
-        typename Observer::State observer;
-        typename Predictor::State predictor[2];  ///< current and spare, see step()
-        unsigned predictor_current = 0;
-        typename Horizon::State horizon[2] = {};   ///< the horizon sum's own state, current and spare (empty: direct form)
-        unsigned horizon_current = 0;
-        VecX filtered_error[2];                    ///< e_f(k-1) and a spare, see step() (used if p > 0)
-        unsigned filter_current = 0;
-        Recorded last;
-        VecX state_used;       ///< the state the last accepted step used (measured or bridged)
-        VecU input_acting;     ///< u(k-h) + M_d at that step: the input acting on the plant then
-        std::uint32_t dropouts = 0;  ///< consecutive bridged steps up to the last accepted one
+        Latest latest[2];
+        unsigned current = 0;  ///< which of latest[] the last accepted step wrote
         // The histories last: every field above then sits within the 1 KB reach of a float
         // load's or store's offset from the State's address, which saves the step an address
         // computation per access (about 20 instructions on a Cortex-M7). The three are pushed
         // together, so one index serves them: a step finds the slot of an age once for all.
-        RingIndex<Capacity> history;  ///< where age 0 (j = k-1), 1, ... of the three sit
-        VecU net_input[Capacity];      ///< u(j) + M_d
-        VecU horizon_input[Capacity];  ///< w(j) = u(j) + M_d + Dhat(j) (Dhat only in proposed)
-        VecX predictions[Capacity];    ///< xp(j)
+        RingIndex<kHistorySlots> history;  ///< where age 0 (j = k-1), 1, ... of the three sit
+        VecU net_input[kHistorySlots];      ///< u(j) + M_d
+        VecU horizon_input[kHistorySlots];  ///< w(j) = u(j) + M_d + Dhat(j) (Dhat only in proposed)
+        VecX predictions[kHistorySlots];    ///< xp(j)
     };
 
     // The object API: one controller object holding its Constants and State.
@@ -178,22 +187,21 @@ public:
     /// Dhat(j) = 0, z(0) = L x(0) at the next step. Bounded time, no allocation.
     static void reset_state(const Constants &constants_, State &state_) {
         State &s = state_;
-        s.observer = Observer::initial_state();
-        s.predictor[0] = s.predictor[1] = Predictor::initial_state();
-        s.predictor_current = 0;
+        for (Latest &l : s.latest) {
+            l.observer = Observer::initial_state();
+            l.predictor = Predictor::initial_state();
+            l.horizon = constants_.horizon.initial_state();
+            l.filtered_error = VecX::Zero();
+            l.recorded = Recorded{VecU::Zero(), VecU::Zero(), VecX::Zero(), VecU::Zero(), 0};
+            l.state_used = VecX::Zero();
+            l.dropouts = 0;
+        }
+        s.current = 0;
         s.history.reset();
-        for (int j = 0; j < Capacity; ++j) {
+        for (int j = 0; j < kHistorySlots; ++j) {
             s.net_input[j] = s.horizon_input[j] = VecU::Zero();
             s.predictions[j] = VecX::Zero();
         }
-        s.horizon[0] = s.horizon[1] = constants_.horizon.initial_state();
-        s.horizon_current = 0;
-        s.filtered_error[0] = s.filtered_error[1] = VecX::Zero();
-        s.filter_current = 0;
-        s.last = Recorded{VecU::Zero(), VecU::Zero(), VecX::Zero(), VecU::Zero(), 0};
-        s.state_used = VecX::Zero();
-        s.input_acting = VecU::Zero();
-        s.dropouts = 0;
     }
 
     /// One control period. x = x(k); x_ref = x_d(k+h) (x_d(k) in mode None), any Eigen
@@ -250,17 +258,18 @@ public:
                                                    VecX &bridged, VecU &u_out) {
         static_assert(RefVec::SizeAtCompileTime == NX, "x_ref needs NX entries");
         const Constants &c = constants_;
-        const State &s = state_;
+        const Latest &now = state_.latest[state_.current];
         if (!c.initialized) {
             u_out.setZero();
             return Status::NotInitialized;
         }
         if (!(nonfinite_probe(x_ref) == Scalar(0))) return reject(constants_, Status::NonFiniteReference, u_out);
         if (u_ff != nullptr && !(nonfinite_probe(*u_ff) == Scalar(0))) return reject(constants_, Status::NonFiniteFeedforward, u_out);
-        if (s.last.steps == 0 || s.dropouts >= c.max_dropouts) return reject(constants_, Status::DropoutLimit, u_out);
+        if (now.recorded.steps == 0 || now.dropouts >= c.max_dropouts) return reject(constants_, Status::DropoutLimit, u_out);
+        const VecU &input_acting = state_.net_input[state_.history.slot(c.h)];  // u(k-1-h) + M_d
         Scalar Ax[NX], Bw[NX];
-        mat_vec(c.A, s.state_used, Ax);
-        mat_vec(c.B, s.input_acting + s.last.dhat, Bw);
+        mat_vec(c.A, now.state_used, Ax);
+        mat_vec(c.B, input_acting + now.recorded.dhat, Bw);
         DPC_UNROLL
         for (int r = 0; r < NX; ++r) bridged(r) = Ax[r] + Bw[r];
         if (!(nonfinite_probe(bridged) == Scalar(0))) return reject(constants_, Status::StepOverflow, u_out);
@@ -277,48 +286,52 @@ public:
 
     /// What the last accepted step computed (xp(k) is read back from its history).
     static Telemetry telemetry_of(const State &state_) {
-        const Recorded &r = state_.last;
-        return Telemetry{r.dhat, r.dpred, r.chi, state_.predictions[state_.history.head()], r.u, r.steps,
-                         state_.dropouts};
+        const Latest &now = state_.latest[state_.current];
+        const Recorded &r = now.recorded;
+        return Telemetry{r.dhat, r.dpred, r.chi, state_.predictions[state_.history.head()], r.u, r.steps, now.dropouts};
     }
 
 private:
     /// The step of MODEL.md section 3 on the state x (measured, or bridged by step_dropout),
-    /// with finite inputs: the stages in order, then the commit if every result is finite.
-    /// What the stages form are locals here, not a struct, so that they stay in registers
-    /// (gathered in one, they cost a Cortex-M7 step 40 instructions and 100 B of stack).
+    /// with finite inputs: the stages in order, each writing its results straight into the
+    /// spare Latest and the histories' spare slot, then the commit if every result is finite,
+    /// which only makes those current. Values stay in registers no longer than their stage.
     template <typename StateVec, typename RefVec>
     DPC_ALWAYS_INLINE static Status advance(const Constants &c, State &state_, const Eigen::MatrixBase<StateVec> &x,
                                             const Eigen::MatrixBase<RefVec> &x_ref, const VecU *u_ff, VecU &u_out,
                                             bool bridged) {
         const State &s = state_;
-        VecX xp, chi;
-        predict_state(c, s, x, xp);
-        VecU dhat;
-        typename Observer::State observer_next;
+        const Latest &now = s.latest[s.current];
+        Latest &next = state_.latest[1u - s.current];
         const int past = s.history.slot(c.h - 1);  // of j = k-h in the histories
+        const int fresh = s.history.spare();       // of j = k, once the step is accepted
+        VecX &xp = state_.predictions[fresh];
+        predict_state(c, s, now, x, xp);
         const VecU &input_acting = s.net_input[past];  // u(k-h) + M_d
-        c.observer.update(s.observer, x, input_acting, dhat, observer_next);  // (3a)
-        VecU Dhat;
+        VecU dhat;
+        c.observer.update(now.observer, x, input_acting, dhat, next.observer);  // (3a)
+        next.recorded.dhat = dhat;
         Scalar probe = Scalar(0);  // NaN once any result below is not finite
-        const unsigned predictor_next = 1u - s.predictor_current;
-        predict_disturbance(c, state_, predictor_next, dhat, Dhat, probe);
+        VecU Dhat;
+        predict_disturbance(c, now, next, dhat, Dhat, probe);
         add_held_estimate(c, dhat, xp);
-        correct_prediction(c, state_, x, s.predictions[past], xp, chi);
-        VecU u, net_input, horizon_input;
-        apply_law(c, chi, x_ref, Dhat, u_ff, u, net_input, horizon_input, probe);
+        VecX chi;
+        correct_prediction(c, now, next, x, s.predictions[past], xp, chi);
+        next.recorded.chi = chi;
+        VecU u;
+        VecU &horizon_input = state_.horizon_input[fresh];
+        apply_law(c, chi, x_ref, Dhat, u_ff, u, state_.net_input[fresh], horizon_input, probe);
         probe += nonfinite_probe(xp) + nonfinite_probe(chi) + nonfinite_probe(horizon_input) +
-                 nonfinite_probe(observer_next.z);
-        const unsigned horizon_next = 1u - s.horizon_current;
-        advance_horizon_sum(c, state_, horizon_next, s.horizon_input[past], horizon_input, probe);
+                 nonfinite_probe(next.observer.z);
+        advance_horizon_sum(c, now, next, s.horizon_input[past], horizon_input, probe);
         if (!(probe == Scalar(0))) return reject(c, Status::StepOverflow, u_out);
-        State &w = state_;  // (3f) commit
-        w.state_used = x;
-        w.input_acting = input_acting;  // read before the push below moves the history
-        w.dropouts = bridged ? s.dropouts + 1u : 0u;
-        w.observer = observer_next;
-        push_histories(c, w, predictor_next, horizon_next, net_input, horizon_input, xp);
-        record(w.last, dhat, Dhat, chi, u);
+        // (3f) commit
+        next.recorded.u = u;
+        next.recorded.steps = now.recorded.steps + (now.recorded.steps != UINT32_MAX ? 1u : 0u);
+        next.state_used = x;
+        next.dropouts = bridged ? now.dropouts + 1u : 0u;
+        state_.current = 1u - s.current;
+        state_.history.advance();
         u_out = u;
         return Status::Ok;
     }
@@ -327,28 +340,24 @@ private:
     /// has no other values live across it (less register spilling, a smaller stack). Mode
     /// None predicts nothing (its xp is reported as 0).
     template <typename StateVec>
-    DPC_ALWAYS_INLINE static void predict_state(const Constants &c, const State &s,
+    DPC_ALWAYS_INLINE static void predict_state(const Constants &c, const State &s, const Latest &now,
                                                 const Eigen::MatrixBase<StateVec> &x, VecX &xp) {
         if (!predicts_state(c.mode))
             xp.setZero();
         else
-            c.horizon.predict(x, RingView<VecU, Capacity>{s.horizon_input, s.history}, s.horizon[s.horizon_current], xp);
+            c.horizon.predict(x, RingView<VecU, kHistorySlots>{s.horizon_input, s.history}, now.horizon, xp);
     }
 
-    /// (3b) the disturbance the mode lets into the prediction and the control law. The
-    /// predictor's next state goes straight into its spare buffer: a rejected step leaves the
-    /// current one untouched, and the commit only flips the index.
-    DPC_ALWAYS_INLINE static void predict_disturbance(const Constants &c, State &state_, unsigned predictor_next,
+    /// (3b) the disturbance the mode lets into the prediction and the control law.
+    DPC_ALWAYS_INLINE static void predict_disturbance(const Constants &c, const Latest &now, Latest &next,
                                                       const VecU &dhat, VecU &Dhat, Scalar &probe) {
-        const State &s = state_;
-        if (predicts_disturbance(c.mode)) {
-            typename Predictor::State &next = state_.predictor[predictor_next];
-            probe += c.predictor.update(s.predictor[s.predictor_current], dhat, Dhat, next);
-        } else if (holds_estimate(c.mode)) {
+        if (predicts_disturbance(c.mode))
+            probe += c.predictor.update(now.predictor, dhat, Dhat, next.predictor);
+        else if (holds_estimate(c.mode))
             Dhat = dhat;
-        } else {
+        else
             Dhat.setZero();
-        }
+        next.recorded.dpred = Dhat;
     }
 
     /// dob-hold (section 4): dhat(k) held over the whole horizon adds (sum_{i<h} A^i B) dhat(k)
@@ -378,54 +387,25 @@ private:
             v = v < c.u_min(i) ? c.u_min(i) : v;
             v = v > c.u_max(i) ? c.u_max(i) : v;
             u(i) = v;
-            net_input(i) = v + c.trim(i);
-            horizon_input(i) = predicts_disturbance(c.mode) ? net_input(i) + Dhat(i) : net_input(i);
+            const Scalar net = v + c.trim(i);
+            net_input(i) = net;
+            horizon_input(i) = predicts_disturbance(c.mode) ? net + Dhat(i) : net;
         }
     }
 
     /// (3c) the horizon sum of the next step, from the input leaving the window, w(k-h), and
-    /// the new one, written straight into the spare buffer like the predictor's. One probe of
-    /// P + R covers both: a sum with an Inf or NaN term is not finite.
+    /// the new one.
     DPC_ALWAYS_INLINE static void advance_horizon_sum([[maybe_unused]] const Constants &c,
-                                                      [[maybe_unused]] State &state_,
-                                                      [[maybe_unused]] unsigned horizon_next,
+                                                      [[maybe_unused]] const Latest &now,
+                                                      [[maybe_unused]] Latest &next,
                                                       [[maybe_unused]] const VecU &leaving,
                                                       [[maybe_unused]] const VecU &horizon_input,
                                                       [[maybe_unused]] Scalar &probe) {
         if constexpr (Horizon::has_state) {
             if (predicts_state(c.mode)) {
-                const State &s = state_;
-                typename Horizon::State &next = state_.horizon[horizon_next];
-                c.horizon.advance(c.A, c.B, s.horizon[s.horizon_current], leaving, horizon_input, next);
-                probe += nonfinite_probe(next.block[0] + next.block[1]);
+                probe += c.horizon.advance(c.A, c.B, now.horizon, leaving, horizon_input, next.horizon);
             }
         }
-    }
-
-    /// (3f) the histories take the step's values, and the spare buffers it wrote become current.
-    DPC_ALWAYS_INLINE static void push_histories(const Constants &c, State &w, unsigned predictor_next,
-                                                 [[maybe_unused]] unsigned horizon_next, const VecU &net_input,
-                                                 const VecU &horizon_input, const VecX &xp) {
-        if (predicts_disturbance(c.mode)) w.predictor_current = predictor_next;
-        w.history.advance();
-        const int newest = w.history.head();
-        w.net_input[newest] = net_input;
-        w.horizon_input[newest] = horizon_input;
-        w.predictions[newest] = xp;
-        if constexpr (Horizon::has_state) {
-            if (predicts_state(c.mode)) w.horizon_current = horizon_next;
-        }
-        if (uses_filter(c)) w.filter_current = 1u - w.filter_current;
-    }
-
-    /// (3f) what telemetry reports of the step.
-    DPC_ALWAYS_INLINE static void record(Recorded &t, const VecU &dhat, const VecU &Dhat, const VecX &chi,
-                                         const VecU &u) {
-        t.dhat = dhat;
-        t.dpred = Dhat;
-        t.chi = chi;
-        t.u = u;
-        t.steps += t.steps != UINT32_MAX ? 1u : 0u;
     }
 
     /// Whether the robustness filter runs: a configuration, not data.
@@ -434,28 +414,27 @@ private:
     /// (3d) chi(k) = xp(k) + e_f(k). The prediction error e(k) = x(k) - xp(k-h), with xp(k-h)
     /// = past_prediction, counts once xp(k-h) exists; the "exists" test is a 0/1 weight rather
     /// than a branch, so steps before and after k = h cost the same. The robustness filter
-    /// e_f(k) = p e_f(k-1) + (1 - p) e(k) starts from e_f = 0 and writes its next state into
-    /// its spare buffer (state_.filtered_error, the one not current), like the predictor.
+    /// e_f(k) = p e_f(k-1) + (1 - p) e(k) starts from e_f = 0.
     /// With p = 0 (the paper, a configuration, not data) e_f is e itself, taken as it is, with
     /// no product by 1 - p that could change a bit (a signed zero) of the paper's controller.
     template <typename StateVec>
-    DPC_ALWAYS_INLINE static void correct_prediction(const Constants &c, State &state_,
+    DPC_ALWAYS_INLINE static void correct_prediction(const Constants &c, const Latest &now, Latest &next,
                                                      const Eigen::MatrixBase<StateVec> &x,
                                                      const VecX &past_prediction, const VecX &xp, VecX &chi) {
-        const State &s = state_;
         const int h = c.h;
         if (!predicts_state(c.mode)) {
             chi = x;
         } else if (corrects_prediction(c.mode)) {
-            const Scalar have_past_prediction = s.last.steps >= static_cast<std::uint32_t>(h) ? Scalar(1) : Scalar(0);
+            const Scalar have_past_prediction =
+                now.recorded.steps >= static_cast<std::uint32_t>(h) ? Scalar(1) : Scalar(0);
             if (uses_filter(c)) {
-                const VecX &e_f = s.filtered_error[s.filter_current];
-                Scalar *e_f_next = state_.filtered_error[1u - s.filter_current].data();
+                const VecX &e_f = now.filtered_error;
                 DPC_UNROLL
                 for (int r = 0; r < NX; ++r) {
                     const Scalar error = have_past_prediction * (x(r) - past_prediction(r));
-                    e_f_next[r] = c.filter_pole * e_f(r) + c.filter_gain * error;
-                    chi(r) = xp(r) + e_f_next[r];
+                    const Scalar e_f_next = c.filter_pole * e_f(r) + c.filter_gain * error;
+                    next.filtered_error(r) = e_f_next;
+                    chi(r) = xp(r) + e_f_next;
                 }
             } else {
                 DPC_UNROLL

@@ -23,7 +23,6 @@ public:
     using VecU = typename D::VecU;
     using MatXX = typename D::MatXX;
     using MatXU = typename D::MatXU;
-    using InputHistory = RingView<VecU, Capacity>;
     /// The literal sum keeps no state of its own: the input history is all it reads.
     struct State {};
     static constexpr bool has_state = false;
@@ -43,12 +42,12 @@ public:
 
     /// xp = A^h x + sum_{i<h} A^i B w(k-1-i), where `horizon_inputs.newest(i)` is w(k-1-i).
     /// Real-time: h table products, walked as at most two contiguous runs.
-    template <typename StateVec>
-    DPC_ALWAYS_INLINE void predict(const StateVec &x, InputHistory horizon_inputs, const State & /*none*/,
+    template <typename StateVec, int Slots>
+    DPC_ALWAYS_INLINE void predict(const StateVec &x, RingView<VecU, Slots> horizon_inputs, const State & /*none*/,
                                    VecX &xp) const {
         Scalar acc[NX];
         mat_vec(A_h_, x, acc);
-        const typename InputHistory::Window w = horizon_inputs.window(h_);
+        const typename RingView<VecU, Slots>::Window w = horizon_inputs.window(h_);
         horizon_accumulate(acc, table_, w.first, w.first_count);
         horizon_accumulate(acc, table_ + w.first_count, w.second, w.second_count);
         DPC_UNROLL

@@ -5,22 +5,14 @@
 //    Eigen vectorizes where the target has SIMD (SSE on x86: 4 + 2 rows);
 //  - Cortex-M4/M7 single precision, NX = 6, NU = 3: the same multiply-adds in the same
 //    order, but the 18 table values and the 3 inputs arrive by two VLDM block loads, so an
-//    iteration is 22 instructions instead of 43. Used where the compiler fuses a*b + c
-//    anyway; define DPC_PORTABLE_KERNELS to force the portable form (an exact
-//    -ffp-contract=off build, as the firmware-in-the-loop test uses, must).
+//    iteration is 22 instructions instead of 43 (where it is used: vfp_kernel.hpp).
 #pragma once
 
 #include <type_traits>
 
 #include "dpc/compiler.hpp"
 #include "dpc/dims.hpp"
-
-#if !defined(DPC_PORTABLE_KERNELS) && defined(__arm__) && defined(__thumb2__) && defined(__ARM_FP) && \
-    (__ARM_FP & 4) && defined(__ARM_FEATURE_FMA)
-#define DPC_ARMV7EM_SP_KERNEL 1
-#else
-#define DPC_ARMV7EM_SP_KERNEL 0
-#endif
+#include "dpc/vfp_kernel.hpp"
 
 namespace dpc {
 

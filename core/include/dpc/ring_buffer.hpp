@@ -19,16 +19,20 @@ class RingIndex {
     static_assert(Capacity >= 1, "ring buffer capacity must be at least 1");
 
 public:
-    /// The slot of the value pushed `age` pushes ago (0 = newest). Total: ages wrap modulo
-    /// Capacity, so no argument can index outside the storage. Real-time: O(1).
+    /// The slot of the value pushed `age` pushes ago (0 = newest), 0 <= age < Capacity. Total:
+    /// any other age reads the newest value, so no argument can index outside the storage
+    /// (a test and a select rather than a division by a Capacity that is not a power of two).
+    /// Real-time: O(1).
     int slot(int age) const {
-        const unsigned a = static_cast<unsigned>(age) % static_cast<unsigned>(Capacity);
+        const unsigned a = static_cast<unsigned>(age) < static_cast<unsigned>(Capacity) ? static_cast<unsigned>(age) : 0u;
         unsigned idx = static_cast<unsigned>(head_) + a;
         if (idx >= static_cast<unsigned>(Capacity)) idx -= static_cast<unsigned>(Capacity);
         return static_cast<int>(idx);
     }
-    /// The slot that the next push writes, and that is the newest afterwards. Real-time: O(1).
-    void advance() { head_ = (head_ == 0) ? Capacity - 1 : head_ - 1; }
+    /// The slot that the next push writes (the oldest value's until then). Real-time: O(1).
+    int spare() const { return (head_ == 0) ? Capacity - 1 : head_ - 1; }
+    /// The spare slot becomes the newest. Real-time: O(1).
+    void advance() { head_ = spare(); }
     void reset() { head_ = 0; }
     int head() const { return head_; }
 
@@ -80,7 +84,7 @@ public:
         data_[index_.head()] = value;
     }
 
-    /// The value pushed `age` pushes ago (0 = newest), ages modulo Capacity. Real-time: O(1).
+    /// The value pushed `age` pushes ago (0 = newest; see RingIndex::slot). Real-time: O(1).
     const T &newest(int age) const { return data_[index_.slot(age)]; }
 
     /// Newest-first window of min(count, Capacity) values (count < 0 gives an empty one).

@@ -12,8 +12,21 @@ target_include_directories(dpc_core INTERFACE
 target_link_libraries(dpc_core INTERFACE Eigen3::Eigen)
 target_compile_features(dpc_core INTERFACE cxx_std_17)
 
+# libdpc's sources: the real-time calls (dpc_step.cpp), compiled for speed, and the
+# configuration calls (dpc.cpp), not real-time and most of the code, which a target build
+# compiles for size (dpc_compile_configuration_for_size: call it in every directory that
+# compiles these sources).
+set(DPC_C_API_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/src/dpc_step.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/src/dpc.cpp")
+set(DPC_C_API_SOURCES "${DPC_C_API_SOURCES}" PARENT_SCOPE)
+function(dpc_compile_configuration_for_size)
+  if(CMAKE_CROSSCOMPILING)
+    set_source_files_properties("${PROJECT_SOURCE_DIR}/core/src/dpc.cpp" PROPERTIES COMPILE_OPTIONS "-Os")
+  endif()
+endfunction()
+dpc_compile_configuration_for_size()
+
 # dpc::dpc: libdpc.a, the firmware contract (C99 header dpc/dpc.h).
-add_library(dpc STATIC src/dpc.cpp)
+add_library(dpc STATIC ${DPC_C_API_SOURCES})
 add_library(dpc::dpc ALIAS dpc)
 target_include_directories(dpc PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

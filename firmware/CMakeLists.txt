@@ -2,6 +2,9 @@
 # the firmware images for QEMU's mps2 boards with their tests under the emulator
 # (toolchains/arm-none-eabi-cortex-m7.cmake: mps2-an500, -cortex-m4.cmake: mps2-an386).
 
+# Several targets here compile libdpc's sources themselves: its configuration for size too.
+dpc_compile_configuration_for_size()
+
 # fc_log: the report lines the loop and the deadline monitor share.
 add_library(fc_log STATIC loop/fc_log.c)
 target_include_directories(fc_log PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/loop")
@@ -26,7 +29,7 @@ dpc_set_warnings(fc_deadline)
 # (EIGEN_DONT_VECTORIZE). Built on host and target alike, the two compute the same bits,
 # which is what the exact firmware-in-the-loop test checks. PUBLIC: the program's main,
 # which evaluates the study's reference, is compiled the same way.
-add_library(fc_strict STATIC ${PROJECT_SOURCE_DIR}/core/src/dpc.cpp ${PROJECT_SOURCE_DIR}/hal/sim/airframe.cpp
+add_library(fc_strict STATIC ${DPC_C_API_SOURCES} ${PROJECT_SOURCE_DIR}/hal/sim/airframe.cpp
                              loop/fc_loop.cpp)
 target_include_directories(fc_strict PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/loop")
 target_include_directories(fc_strict PUBLIC "${PROJECT_SOURCE_DIR}/hal/sim/include")
@@ -233,7 +236,7 @@ mps2_add_qemu_test(fc_flash_constants fc_flash_constants
 
 # The VFP (VLDM) horizon kernel computes the bits of the portable one.
 mps2_add_image(kernel_check SOURCES app/kernel_check_main.cpp LIBRARIES dpc::core hal::fmt)
-mps2_add_qemu_test(kernel_check kernel_check REGEX "kernel_check: runs 1300 mismatches 0" TIMEOUT 60)
+mps2_add_qemu_test(kernel_check kernel_check REGEX "kernel_check: runs 2800 mismatches 0" TIMEOUT 60)
 
 # Firmware-in-the-loop equivalence against the host stub of the same loop: a host build
 # of this source tree (the "host twin") runs fc_scenario_host{,_strict}; fil_compare
@@ -292,7 +295,7 @@ endif()
 function(fc_add_bench_image name opt steps baseline_steps)
   mps2_add_image(${name} ALLOW_HEAP
     SOURCES bench/bench_main.cpp bench/exact_count.c bench/copy_words.c
-            ${PROJECT_SOURCE_DIR}/core/src/dpc.cpp ${PROJECT_SOURCE_DIR}/hal/sim/airframe.cpp
+            ${DPC_C_API_SOURCES} ${PROJECT_SOURCE_DIR}/hal/sim/airframe.cpp
     LIBRARIES dpc::core dpc::sim hal::fmt)
   target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/bench" "${PROJECT_SOURCE_DIR}/sim_host/bench"
                                              "${PROJECT_SOURCE_DIR}/hal/sim/include")
@@ -306,10 +309,10 @@ fc_add_bench_image(bench_quick O2 200 40)
 
 # For the flash and stack figures: libdpc's source at -Os, and at the default -O2 with
 # GCC's stack usage (.su) and call graph (.ci) next to the object.
-add_library(dpc_Os STATIC ${PROJECT_SOURCE_DIR}/core/src/dpc.cpp)
+add_library(dpc_Os STATIC ${DPC_C_API_SOURCES})
 target_link_libraries(dpc_Os PRIVATE dpc::core)
 target_compile_options(dpc_Os PRIVATE -Os)
-add_library(dpc_stack_usage OBJECT ${PROJECT_SOURCE_DIR}/core/src/dpc.cpp)
+add_library(dpc_stack_usage OBJECT ${DPC_C_API_SOURCES})
 target_link_libraries(dpc_stack_usage PRIVATE dpc::core)
 target_compile_options(dpc_stack_usage PRIVATE -fstack-usage -fcallgraph-info=su)
 # Never through ccache: on a cache hit it restores the object and the .su but not the .ci

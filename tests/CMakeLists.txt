@@ -35,7 +35,7 @@ add_test(NAME unit COMMAND dpc_tests)
 
 # The heap ban, as its own executable: the Eigen check macros must match in every unit,
 # so the C API source is compiled in here with them.
-add_executable(dpc_no_malloc_tests test_no_malloc.cpp ${PROJECT_SOURCE_DIR}/core/src/dpc.cpp)
+add_executable(dpc_no_malloc_tests test_no_malloc.cpp ${DPC_C_API_SOURCES})
 target_include_directories(dpc_no_malloc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(dpc_no_malloc_tests PRIVATE -include ${CMAKE_CURRENT_SOURCE_DIR}/no_malloc_guard.hpp)
 target_link_libraries(dpc_no_malloc_tests PRIVATE dpc::core dpc::sim doctest::doctest)

@@ -1,5 +1,6 @@
-// The C API over the single-precision core: conversions between row-major float arrays
-// and the core's fixed-size matrices, pointer checks, and the opaque storage of dpc_t.
+// The C API over the single-precision core, its configuration calls: the model, the
+// paper's configuration, init and reset (not real-time; compiled for size on a target).
+// The real-time calls are in dpc_step.cpp, the storage both use in c_api_storage.hpp.
 #include "dpc/dpc.h"
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <new>
 #include <type_traits>
 
+#include "c_api_storage.hpp"
 #include "dpc/c_config.hpp"
 #include "dpc/controller.hpp"
 #include "dpc/discretize.hpp"
@@ -16,119 +18,9 @@
 
 namespace {
 
-using Ctl = dpc::Controller<float, DPC_NX, DPC_NU, DPC_MAX_DELAY, DPC_MAX_ORDER>;
-using D = Ctl::D;
+using namespace dpc::c_api;  // NOLINT(google-build-using-namespace): this file implements that API
 using dpc::raw_enum_value;
 using dpc::store_row_major;
-
-dpc_status_t to_c(dpc::Status s) { return static_cast<dpc_status_t>(static_cast<int>(s)); }
-
-// A word that fresh or foreign storage is unlikely to hold; set only by a successful init.
-constexpr std::uint32_t kInitializedMagic = 0x44504331u;  // "DPC1"
-
-struct Storage {
-    std::uint32_t magic = 0;
-    Ctl controller;
-};
-
-static_assert(sizeof(Storage) <= sizeof(dpc_t), "DPC_STORAGE_BYTES is too small for the controller");
-static_assert(sizeof(dpc_t) - sizeof(Storage) <= 256, "DPC_STORAGE_BYTES wastes more than 256 bytes");
-static_assert(alignof(Storage) <= alignof(dpc_t), "dpc_t is under-aligned for the controller");
-static_assert(DPC_MAX_DELAY >= 1 && DPC_MAX_DELAY <= 65535, "DPC_MAX_DELAY must fit delay_steps (uint16_t)");
-
-static_assert(static_cast<int>(dpc::Mode::None) == DPC_MODE_NONE, "mode tables disagree");
-
-static_assert(alignof(Storage) <= DPC_STORAGE_ALIGNMENT, "the alignment check is weaker than the controller needs");
-
-// The split API's two objects, each with its own word: a constants object is usable once
-// dpc_constants_init succeeded on it, a state once dpc_state_reset did.
-constexpr std::uint32_t kStateMagic = 0x44505353u;  // "DPSS"
-struct ConstantsStorage {
-    std::uint32_t magic = 0;
-    Ctl::Constants constants;
-};
-struct StateStorage {
-    std::uint32_t magic = 0;
-    Ctl::State state;
-};
-static_assert(sizeof(ConstantsStorage) <= sizeof(dpc_constants_t), "DPC_CONSTANTS_BYTES is too small");
-static_assert(sizeof(dpc_constants_t) - sizeof(ConstantsStorage) <= 256, "DPC_CONSTANTS_BYTES wastes more than 256 bytes");
-static_assert(sizeof(StateStorage) <= sizeof(dpc_state_t), "DPC_STATE_BYTES is too small");
-static_assert(sizeof(dpc_state_t) - sizeof(StateStorage) <= 256, "DPC_STATE_BYTES wastes more than 256 bytes");
-static_assert(alignof(ConstantsStorage) <= DPC_STORAGE_ALIGNMENT && alignof(StateStorage) <= DPC_STORAGE_ALIGNMENT,
-              "the alignment check is weaker than the split objects need");
-
-// An alignment test needs the address as a number.
-bool misaligned(const void *p) {
-    return reinterpret_cast<std::uintptr_t>(p) % DPC_STORAGE_ALIGNMENT != 0;  // NOLINT(cppcoreguidelines-pro-type-reinterpret-cast)
-}
-
-/// The constants behind p, or why there are none (NULL, misaligned, never initialized).
-struct ConstantsLookup {
-    const Ctl::Constants *constants;
-    dpc_status_t why;
-};
-ConstantsLookup look_up(const dpc_constants_t *p) {
-    if (p == nullptr) return {nullptr, DPC_ERR_NULL_POINTER};
-    if (misaligned(p)) return {nullptr, DPC_ERR_MISALIGNED};
-    const auto *s = static_cast<const ConstantsStorage *>(static_cast<const void *>(p->opaque));
-    if (s->magic != kInitializedMagic) return {nullptr, DPC_ERR_NOT_INITIALIZED};
-    return {&s->constants, DPC_OK};
-}
-StateStorage *storage_of(dpc_state_t *p) { return static_cast<StateStorage *>(static_cast<void *>(p->opaque)); }
-const StateStorage *storage_of(const dpc_state_t *p) {
-    return static_cast<const StateStorage *>(static_cast<const void *>(p->opaque));
-}
-
-/// The step, compiled once for dpc_step, dpc_state_step and dpc_step_dropout (on the state
-/// it bridged): its argument rules (NULL u_out, then NULL x or x_ref: the safe command), then
-/// the step on maps over the caller's arrays. Kept out of line: inlined into each caller it
-/// would be most of libdpc's size three times over.
-__attribute__((noinline)) dpc_status_t step_once(const Ctl::Constants &constants, Ctl::State &state,
-                                                 const float x[6], const float x_ref[6], const float u_ff[3],
-                                                 float u_out[3], bool bridged) {
-    if (u_out == nullptr) return DPC_ERR_NULL_POINTER;
-    if (x == nullptr || x_ref == nullptr) {
-        store_row_major(Ctl::safe_command_of(constants), u_out);
-        return DPC_ERR_NULL_POINTER;
-    }
-    D::VecU ff, u;
-    if (u_ff != nullptr) ff = Eigen::Map<const D::VecU>(u_ff);
-    const dpc::Status s = Ctl::step_on(constants, state, Eigen::Map<const D::VecX>(x), Eigen::Map<const D::VecX>(x_ref),
-                                       u_ff != nullptr ? &ff : nullptr, u, bridged);
-    store_row_major(u, u_out);
-    return to_c(s);
-}
-
-void store_telemetry(const Ctl::Telemetry &t, dpc_telemetry_t *out) {
-    store_row_major(t.dhat, out->dhat);
-    store_row_major(t.dpred, out->dpred);
-    store_row_major(t.chi, out->chi);
-    store_row_major(t.xp, out->xp);
-    store_row_major(t.u, out->u);
-    out->steps = t.steps;
-    out->dropouts = t.dropouts;
-}
-
-Storage *storage_of(dpc_t *self) { return static_cast<Storage *>(static_cast<void *>(self->opaque)); }
-const Storage *storage_of(const dpc_t *self) { return static_cast<const Storage *>(static_cast<const void *>(self->opaque)); }
-
-/// The running controller behind self, or why there is none. Checked in this order, so
-/// that nothing is read through a NULL or misaligned pointer.
-struct Lookup {
-    const Ctl *controller;
-    dpc_status_t why;  ///< DPC_OK exactly when controller is set
-};
-Lookup look_up(const dpc_t *self) {
-    if (self == nullptr) return {nullptr, DPC_ERR_NULL_POINTER};
-    if (misaligned(self)) return {nullptr, DPC_ERR_MISALIGNED};
-    const Storage *s = storage_of(self);
-    if (s->magic != kInitializedMagic) return {nullptr, DPC_ERR_NOT_INITIALIZED};
-    return {&s->controller, DPC_OK};
-}
-Ctl *mutable_controller(dpc_t *self, const Lookup &found) {
-    return found.controller != nullptr ? &storage_of(self)->controller : nullptr;
-}
 
 /// The helicopter's fields, which dpc_heli_params_t and dpc::HeliParams<float> name alike:
 /// the one list of them, for both directions.
@@ -144,21 +36,6 @@ dpc::HeliParams<float> heli_from(const dpc_heli_params_t &h) {
     dpc::HeliParams<float> p{};
     copy_heli_fields(h, p);
     return p;
-}
-
-/// What a call that finds no controller or state writes to its command: zeros, not the safe
-/// command, which needs a configuration.
-void clear_command(float u_out[3]) {
-    if (u_out != nullptr) store_row_major(D::VecU::Zero(), u_out);
-}
-
-/// Why a split-API state cannot be used (checked in this order: NULL, misaligned, never
-/// reset), or DPC_OK.
-dpc_status_t check_state(const dpc_state_t *state) {
-    if (state == nullptr) return DPC_ERR_NULL_POINTER;
-    if (misaligned(state)) return DPC_ERR_MISALIGNED;
-    if (storage_of(state)->magic != kStateMagic) return DPC_ERR_NOT_INITIALIZED;
-    return DPC_OK;
 }
 
 }  // namespace
@@ -247,58 +124,6 @@ void dpc_reset(dpc_t *self) {
     if (Ctl *ctl = mutable_controller(self, look_up(self))) ctl->reset();
 }
 
-dpc_status_t dpc_step(dpc_t *self, const float x[6], const float x_ref[6], const float u_ff[3], float u_out[3]) {
-    const Lookup found = look_up(self);
-    Ctl *ctl = mutable_controller(self, found);
-    if (ctl == nullptr) {
-        clear_command(u_out);
-        return found.why;
-    }
-    return step_once(ctl->constants(), ctl->state(), x, x_ref, u_ff, u_out, false);
-}
-
-dpc_status_t dpc_step_dropout(dpc_t *self, const float x_ref[6], const float u_ff[3], float u_out[3]) {
-    const Lookup found = look_up(self);
-    Ctl *ctl = mutable_controller(self, found);
-    if (ctl == nullptr) {
-        clear_command(u_out);
-        return found.why;
-    }
-    if (u_out == nullptr) return DPC_ERR_NULL_POINTER;
-    if (x_ref == nullptr) {
-        store_row_major(ctl->safe_command(), u_out);
-        return DPC_ERR_NULL_POINTER;
-    }
-    D::VecU ff, u;
-    if (u_ff != nullptr) ff = Eigen::Map<const D::VecU>(u_ff);
-    D::VecX bridged;
-    const dpc::Status s = Ctl::bridge_dropout(ctl->constants(), ctl->state(), Eigen::Map<const D::VecX>(x_ref),
-                                              u_ff != nullptr ? &ff : nullptr, bridged, u);
-    if (!dpc::ok(s)) {
-        store_row_major(u, u_out);
-        return to_c(s);
-    }
-    return step_once(ctl->constants(), ctl->state(), bridged.data(), x_ref, u_ff, u_out, true);
-}
-
-dpc_status_t dpc_telemetry(const dpc_t *self, dpc_telemetry_t *out) {
-    if (out == nullptr) return DPC_ERR_NULL_POINTER;
-    const Lookup found = look_up(self);
-    if (found.controller == nullptr) {
-        *out = dpc_telemetry_t{};
-        return found.why;
-    }
-    store_telemetry(found.controller->telemetry(), out);
-    return DPC_OK;
-}
-
-dpc_status_t dpc_safe_command(const dpc_t *self, float u_out[3]) {
-    if (u_out == nullptr) return DPC_ERR_NULL_POINTER;
-    const Lookup found = look_up(self);
-    store_row_major(found.controller != nullptr ? found.controller->safe_command() : D::VecU::Zero(), u_out);
-    return found.why;
-}
-
 dpc_status_t dpc_constants_init(dpc_constants_t *constants, const dpc_config_t *cfg) {
     if (constants == nullptr || cfg == nullptr) return DPC_ERR_NULL_POINTER;
     if (misaligned(constants)) return DPC_ERR_MISALIGNED;
@@ -324,30 +149,6 @@ dpc_status_t dpc_state_reset(dpc_state_t *state, const dpc_constants_t *constant
     Ctl::State *s = new (&storage->state) Ctl::State();
     Ctl::reset_state(*found.constants, *s);
     storage->magic = kStateMagic;
-    return DPC_OK;
-}
-
-dpc_status_t dpc_state_step(const dpc_constants_t *constants, dpc_state_t *state, const float x[6],
-                            const float x_ref[6], const float u_ff[3], float u_out[3]) {
-    const ConstantsLookup found = look_up(constants);
-    const dpc_status_t why = found.why != DPC_OK ? found.why : check_state(state);
-    if (why != DPC_OK) {
-        clear_command(u_out);
-        return why;
-    }
-    Ctl::State &s = storage_of(state)->state;
-    const Ctl::Constants &c = *found.constants;
-    return step_once(c, s, x, x_ref, u_ff, u_out, false);
-}
-
-dpc_status_t dpc_state_telemetry(const dpc_state_t *state, dpc_telemetry_t *out) {
-    if (out == nullptr) return DPC_ERR_NULL_POINTER;
-    const dpc_status_t why = check_state(state);
-    if (why != DPC_OK) {
-        *out = dpc_telemetry_t{};
-        return why;
-    }
-    store_telemetry(Ctl::telemetry_of(storage_of(state)->state), out);
     return DPC_OK;
 }
 

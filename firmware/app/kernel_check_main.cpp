@@ -1,9 +1,12 @@
-// The Cortex-M VFP form of the horizon kernel (VLDM block loads) against the portable C++
-// form, on the target: over tables and inputs of every sign and scale and every run
-// length up to 64, both must produce the same bits. Exits 0 if they do.
+// The Cortex-M VFP forms of the horizon kernels (VLDM block loads) against the portable C++
+// forms, on the target: the direct horizon's table walk over tables and inputs of every
+// sign and scale and every run length up to 64, and the constant-time horizon's prediction
+// and advance (keep 0 and 1) over matrices and vectors of every sign and scale, Inf and NaN
+// among them; each pair must produce the same bits. Exits 0 if they do.
 #include <cstdint>
 #include <cstring>
 
+#include "dpc/constant_time_kernel.hpp"
 #include "dpc/horizon_kernel.hpp"
 #include "hal/fmt.h"
 #include "hal/hal.h"
@@ -25,6 +28,55 @@ float next_value() {  // xorshift32, mapped to a float of varied magnitude and s
 Eigen::Matrix<float, 6, 3> g_table[64];
 Eigen::Matrix<float, 3, 1> g_inputs[64];
 
+/// Mostly next_value(), now and then an Inf or a NaN: the probes must agree on those too.
+float next_entry() {
+    const float v = next_value();
+    const uint32_t pick = g_seed % 251u;
+    return pick == 0u ? __builtin_inff() : (pick == 1u ? __builtin_nanf("") : v);
+}
+
+template <int N>
+void fill(float (&a)[N]) {
+    for (float &v : a) v = next_entry();
+}
+
+/// Bitwise equality, -0 and NaN payloads included: the object representation is compared.
+template <typename T>
+bool same_bits(const T &a, const T &b) {
+    return std::memcmp(&a, &b, sizeof a) == 0;  // NOLINT(bugprone-suspicious-memory-comparison,cert-exp42-c,cert-flp37-c)
+}
+
+/// The constant-time horizon's two kernels, VFP against portable: mismatches over `trials`.
+uint32_t constant_time_mismatches(int trials, uint32_t &compared) {
+    uint32_t mismatches = 0;
+    Eigen::Matrix<float, 6, 6> A_h, A;
+    Eigen::Matrix<float, 6, 3> A_h_B, B;
+    for (int trial = 0; trial < trials; ++trial) {
+        for (int i = 0; i < 36; ++i) A_h.data()[i] = next_entry(), A.data()[i] = next_entry();
+        for (int i = 0; i < 18; ++i) A_h_B.data()[i] = next_entry(), B.data()[i] = next_entry();
+        float x[6], b0[6], b1[6], leaving[3], entering[3];
+        fill(x), fill(b0), fill(b1), fill(leaving), fill(entering);
+        float xp_portable[6], xp_vfp[6];
+        dpc::horizon_predict_portable<float, 6>(A_h, Eigen::Map<const Eigen::Matrix<float, 6, 1>>(x), b0, b1, xp_portable);
+        dpc::horizon_predict_vfp(A_h.data(), x, b0, b1, xp_vfp);
+        mismatches += same_bits(xp_portable, xp_vfp) ? 0u : 1u;
+        ++compared;
+        for (float keep : {0.0f, 1.0f}) {
+            float c_portable[6], f_portable[6], c_vfp[6], f_vfp[6];
+            const float p_portable = dpc::horizon_advance_portable<float, 6, 3>(A, A_h_B, B, b0, b1, keep, leaving,
+                                                                              entering, c_portable, f_portable);
+            const float p_vfp = dpc::horizon_advance_vfp(A.data(), A_h_B.data(), B.data(), b0, b1, keep, leaving,
+                                                         entering, c_vfp, f_vfp);
+            // The probes need only agree on what they say (zero or not), not on their bits.
+            const bool agree = same_bits(c_portable, c_vfp) && same_bits(f_portable, f_vfp) &&
+                               ((p_portable == 0.0f) == (p_vfp == 0.0f));
+            mismatches += agree ? 0u : 1u;
+            ++compared;
+        }
+    }
+    return mismatches;
+}
+
 }  // namespace
 
 int main() {
@@ -45,10 +97,11 @@ int main() {
             dpc::horizon_accumulate_vfp(b, g_table, g_inputs, count);
             // The kernels must agree bit for bit, -0 and NaN payloads included: the object
             // representation is exactly what is compared.
-            mismatches += std::memcmp(a, b, sizeof a) != 0 ? 1u : 0u;  // NOLINT(bugprone-suspicious-memory-comparison,cert-exp42-c,cert-flp37-c)
+            mismatches += same_bits(a, b) ? 0u : 1u;
             ++compared;
         }
     }
+    mismatches += constant_time_mismatches(500, compared);
     char line[96];
     fmt_t f;
     fmt_init(&f, line, sizeof line);

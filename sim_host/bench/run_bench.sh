@@ -88,7 +88,7 @@ for board in m7 m4; do
   done > "$out/raw/${board}_step_symbols.txt"
   find "build-$board/firmware/CMakeFiles/dpc_stack_usage.dir" \( -name '*.su' -o -name '*.ci' \) -exec cp {} "$out/raw/" \;
   for ext in su ci; do
-    f=$(find "$out/raw" -maxdepth 1 -name "dpc.cpp*.$ext" | head -1)
+    f=$(find "$out/raw" -maxdepth 1 -name "dpc_step.cpp*.$ext" | head -1)
     [ -n "$f" ] && mv "$f" "$out/raw/${board}_dpc.$ext"
   done
 done

@@ -25,7 +25,7 @@ clang++-14 -std=c++17 -g -O2 -fno-omit-frame-pointer \
   -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
   -fsanitize-coverage-ignorelist=tests/fuzz/coverage_ignore.txt -fsanitize-ignorelist=tests/fuzz/ubsan_ignore.txt \
   -I core/include -I build/core/generated -isystem /usr/include/eigen3 \
-  tests/fuzz/fuzz_c_api.cpp core/src/dpc.cpp -o "$out/fuzz_c_api"
+  tests/fuzz/fuzz_c_api.cpp core/src/dpc.cpp core/src/dpc_step.cpp -o "$out/fuzz_c_api"
 
 jobs=${FUZZ_JOBS:-1}
 set +e

@@ -28,9 +28,16 @@ DPC_ALWAYS_INLINE typename Derived::Scalar nonfinite_probe(const Eigen::DenseBas
     return probe;
 }
 
+/// Init-time: whether every coefficient of m is finite. A plain loop, not the step's
+/// unrolled probe: configuration checks are not real-time, and unrolled they would be most of
+/// the configuration code's size.
 template <typename Derived>
 bool all_finite(const Eigen::DenseBase<Derived> &m) {
-    return nonfinite_probe(m) == typename Derived::Scalar(0);
+    using Scalar = typename Derived::Scalar;
+    Scalar probe = Scalar(0);
+    for (Eigen::Index j = 0; j < m.cols(); ++j)
+        for (Eigen::Index i = 0; i < m.rows(); ++i) probe += Scalar(0) * m(i, j);
+    return probe == Scalar(0);
 }
 
 }  // namespace dpc

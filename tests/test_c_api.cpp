@@ -235,8 +235,8 @@ TEST_CASE("a step rejected for its inputs changes no byte and returns the docume
 }
 
 TEST_CASE("a step rejected for overflow leaves the controller on exactly its old course") {
-    // The overflow is found after the arithmetic, whose scratch (the predictor's spare
-    // state buffer) has been written; the state proper is untouched. Property: from then
+    // The overflow is found after the arithmetic, whose scratch (the spare record of the
+    // step's results, the histories' spare slot) has been written; the state proper is untouched. Property: from then
     // on the controller commands, bit for bit, what a copy taken before the step does;
     // with the robustness filter on, its state is part of that course.
     for (const float pole : {0.0f, 0.9f}) {

@@ -77,7 +77,9 @@ def parse_step_symbols(path):
     for line in open(path):
         w = line.split()
         name = " ".join(w[3:])
-        sizes.append({"size": int(w[1], 16), "symbol": "Controller::step_state" if "::step_state<" in name else name[:60]})
+        symbol = ("Controller::step_state" if "::step_state<" in name else
+                  "step_once" if "::step_once(" in name else name[:60])
+        sizes.append({"size": int(w[1], 16), "symbol": symbol})
     return sizes
 
 
@@ -112,22 +114,44 @@ def stack_from_callgraph(ci_path, su_path, root="dpc_step"):
 def flops_per_step(h, r, max_order, mode="proposed", horizon="constant-time"):
     """Floating-point operations of one step as implemented: a multiply-add counts 2,
     a multiply or an add 1. 'algorithm': the arithmetic of docs/model.md section 3 at order r
-    with the given horizon form; 'executed': with the predictor padded to max_order;
-    'checks': the finiteness probes."""
+    with the given horizon form (the predictor runs at its configured order, whatever
+    max_order); 'checks': the finiteness probes."""
     mac = lambda n: 2 * n  # noqa: E731
     dob = mac(NU * NX) * 2 + mac(NU) + NU + NU + mac(NU * NU) + 2 * NU
     terms = lambda n: NU * (1 + n * 4 + (n - 1) * 2)  # noqa: E731  innovation, per term, T*xihat
     predictor = terms(r + 1) if mode == "proposed" else 0
-    padded = terms(max_order + 1) if mode == "proposed" else 0
     if horizon == "direct":  # A^h x and the h table products
         horizon = mac(NX * NX) + h * mac(NX * NU)
     else:  # A^h x + (P + R); then A P and A R, the 0/1 weight, B w(k) and A^h B w(k-h)
         horizon = mac(NX * NX) + 2 * NX + 2 * mac(NX * NX) + NX + 2 * mac(NX * NU)
     chi = 3 * NX if mode in ("proposed", "corrected") else 0
     law = NX + mac(NU * NX) + 2 * NU + NU + (NU if mode == "proposed" else 0)
-    checks = mac(2 * NX + NU + NX + NX + NU + NU + (NU * (max_order + 1) if mode == "proposed" else 0))
+    checks = mac(2 * NX + NU + NX + NX + NU + NU + (NU * (r + 1) if mode == "proposed" else 0))
     algorithm = dob + predictor + horizon + chi + law
-    return {"algorithm": algorithm, "executed": algorithm - predictor + padded, "checks": checks}
+    return {"algorithm": algorithm, "executed": algorithm, "checks": checks}
+
+
+def step_floor(r):
+    """The floor of one proposed step (constant-time horizon, robustness filter off, no
+    feedforward) in instructions on a single-issue FPU with fused multiply-add: every
+    floating-point operation of docs/model.md section 3 and of the finiteness probes is one
+    instruction ('fp', the saturation's comparisons included), and every word the step must
+    read ('loads': the configuration's coefficients and the state's values) and write
+    ('stores') moves once. Word by word that is fp + loads + stores instructions; block
+    transfers (VLDM/VSTM) move up to a column per instruction, so the count can go below it,
+    but never below fp."""
+    t = r + 1  # predictor terms
+    observer = 2 * NU * NX + NU * NU + 5 * NU  # L x, L (A - I) x, L B (...), z, dhat, the sums
+    predictor = NU * 4 * t  # per term: a_j T innovation, + T xihat_{j+1} (not the last), + C_p delta, xihat + delta
+    horizon = NX * NX + 2 * NX + 2 * NX * NX + NX + 2 * NX * NU  # A^h x + (P + R); A P, A R, keep, A^h B, B
+    correction = 2 * NX  # x - xp(k-h), xp + that
+    law = NX + NU * NX + 2 * NU + NU + NU + 2 * NU  # chi - x_d, K (.), - Dhat - M_d, + M_d, + Dhat, the clamps
+    probes = 2 * NX + NX + NX + NU + NU + NU * t + 2 * NX + NU  # x, x_ref, xp, chi, w, z, xihat', P + R, u
+    fp = observer + predictor + horizon + correction + law + probes
+    coefficients = (NX * NX + 2 * NU * NX + NU * NU + 2 * t + 1 + NU * NX + 3 * NU + NX * NX + 2 * NX * NU + 4)
+    state_read = 2 * NX + 2 * NX + NU + 1 + NU * t + NU + NX + NU + 5  # x, x_ref, P, R, z, xihat, inputs, xp(k-h), words
+    stores = NX + 2 * NU + NX + 2 * NU + 2 * NU + NU + 1 + NU * t + 2 * NX + 2 + NX + 4
+    return {"fp": fp, "loads": coefficients + state_read, "stores": stores}
 
 
 # ----------------------------------------------------------------------------- report
@@ -386,16 +410,26 @@ def main(argv):
     if m7:
         prop = m7["modes"].get("proposed")
         md.append("## Arithmetic per step (proposed, h = 30, r = 2, C API MaxOrder 4, %s horizon)\n" % build_horizon)
-        md.append("FLOPs of docs/model.md section 3: %d (multiply-add = 2); executed with the predictor padded to order 4: %d;"
-                  " finiteness checks: %d more." % (flops["algorithm"], flops["executed"], flops["checks"]))
+        md.append("FLOPs of docs/model.md section 3: %d (multiply-add = 2), the predictor at its configured order;"
+                  " finiteness checks: %d more." % (flops["algorithm"], flops["checks"]))
         if prop:
-            md.append(" Cortex-M7 -O2: %d instructions, i.e. %.2f instructions per algorithm FLOP, %.2f per executed FLOP"
+            md.append(" Cortex-M7 -O2: %d instructions, i.e. %.2f instructions per algorithm FLOP, %.2f per FLOP"
                       " (checks included).%s\n" % (
                           prop["median"], prop["median"] / flops["algorithm"],
-                          prop["median"] / (flops["executed"] + flops["checks"]),
+                          prop["median"] / (flops["algorithm"] + flops["checks"]),
                           " The direct sum's loop: 22 instructions for 36 FLOPs per delay step." if build_horizon == "direct" else
                           " The direct sum would do %d FLOPs more at this h." % (
                               flops_per_step(30, 2, 4, horizon="direct")["algorithm"] - flops["algorithm"])))
+            floor = step_floor(2)
+            md.append("The floor of that step in instructions (sim_host/bench/bench_report.py, step_floor): %d"
+                      " floating-point instructions (a fused multiply-add is one; probes and clamps included), %d words"
+                      " loaded (the configuration's coefficients and the state), %d stored. Word by word that is %d"
+                      " instructions; the M7's %d are %.2fx the floating-point floor and %.2fx the word-by-word one"
+                      " (the horizon's block loads move a column per instruction; the rest is addressing, mode"
+                      " and argument tests and the call).\n" % (
+                          floor["fp"], floor["loads"], floor["stores"], floor["fp"] + floor["loads"] + floor["stores"],
+                          prop["median"], prop["median"] / floor["fp"],
+                          prop["median"] / (floor["fp"] + floor["loads"] + floor["stores"])))
 
     # Targets.
     md.append("## Targets\n")
@@ -436,6 +470,17 @@ def main(argv):
         if 30 in ct and 1000 in ct:
             rows.append(("M7 constant-time h = 1000 within 10 % of h = 30", "%.4f" % (ct[1000] / ct[30]),
                          verdict(ct[1000] <= 1.1 * ct[30])))
+    m4 = report["boards"].get("m4", {}).get(main_opt)
+    if m4:
+        prop4 = m4["modes"]["proposed"]["median"]
+        rows.append(("M4 -O2 proposed h=30 r=2 <= 1000 instructions", "%d" % prop4, verdict(prop4 <= 1000)))
+        if m4["stack"] is not None:
+            rows.append(("stack of dpc_step <= 256 B (M4)", "%d B painted" % m4["stack"], verdict(m4["stack"] <= 256)))
+    for board in ("m7", "m4"):
+        size = report["boards"].get(board, {}).get("size_O2")
+        if size:
+            rows.append(("libdpc.a -O2 text <= 24 KB (%s)" % board.upper(), "%d B" % size["text"],
+                         verdict(size["text"] <= 24000)))
     if cgi.get("naive") and cgi.get("dpc-proposed"):
         rows.append(("host: naive / dpc instructions", "%.1fx" % (cgi["naive"] / cgi["dpc-proposed"]), verdict(cgi["naive"] / cgi["dpc-proposed"] >= 5)))
         rows.append(("host: dynamic-double / dpc instructions", "%.1fx" % (cgi["dynamic-double"] / cgi["dpc-proposed"]),

@@ -84,7 +84,7 @@ for board in m7 m4; do
   arm-none-eabi-size -t "build-$board/core/libdpc.a" > "$out/raw/${board}_size_O2.txt"
   arm-none-eabi-size -t "build-$board/firmware/libdpc_Os.a" > "$out/raw/${board}_size_Os.txt"
   for lib in "build-$board/core/libdpc.a" "build-$board/firmware/libdpc_Os.a"; do
-    arm-none-eabi-nm --size-sort -S -C "$lib" | grep -E " dpc_step$| dpc::Controller<.*>::step_state<" || true
+    arm-none-eabi-nm --size-sort -S -C "$lib" | grep -E " dpc_step$| \(anonymous namespace\)::step_once\(| dpc::Controller<.*>::step_state<" || true
   done > "$out/raw/${board}_step_symbols.txt"
   find "build-$board/firmware/CMakeFiles/dpc_stack_usage.dir" \( -name '*.su' -o -name '*.ci' \) -exec cp {} "$out/raw/" \;
   for ext in su ci; do

@@ -22,9 +22,9 @@
 // step on caller-owned ones, so that the Constants can be const (in flash) and several
 // States can share them. The caller owns the storage, which holds no pointer and can live
 // in static memory. No heap, no exceptions, no I/O. Every step does the same arithmetic for
-// a given mode. A step whose inputs are not finite writes nothing; one whose results are
-// not finite writes only scratch (the spare buffers of the predictor, the horizon sum and
-// the robustness filter); both return the safe command.
+// a given configuration. A step whose inputs are not finite writes nothing; one whose
+// results are not finite writes only scratch (the spare Latest record and the histories'
+// spare slot, which no step reads); both return the safe command.
 #pragma once
 
 #include <cstdint>

@@ -3,7 +3,9 @@
 // sign and scale and every run length up to 64, and the constant-time horizon's prediction
 // and advance (keep 0 and 1) over matrices and vectors of every sign and scale, Inf and NaN
 // among them; each pair must produce the same bits. Exits 0 if they do.
+#include <algorithm>
 #include <cstdint>
+#include <iterator>
 #include <cstring>
 
 #include "dpc/constant_time_kernel.hpp"
@@ -37,7 +39,7 @@ float next_entry() {
 
 template <int N>
 void fill(float (&a)[N]) {
-    for (float &v : a) v = next_entry();
+    std::generate(std::begin(a), std::end(a), next_entry);
 }
 
 /// Bitwise equality, -0 and NaN payloads included: the object representation is compared.

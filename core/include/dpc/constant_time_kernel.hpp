@@ -73,7 +73,8 @@ DPC_ALWAYS_INLINE Scalar horizon_advance_portable(const Eigen::Matrix<Scalar, NX
 /// s0-s5, columns of A_h in s6-s17, x in s18-s23, then b0 and b1 in s6-s17 (s24-s31 stay
 /// the compiler's). Each sum is formed as the compiler contracts mat_vec's: the product of
 /// column 1 rounded, the product of column 0 fused into it, then columns 2..5 fused in turn.
-DPC_ALWAYS_INLINE void horizon_predict_vfp(const float *A_h, const float *x, const float *b0, const float *b1, float *xp) {
+DPC_ALWAYS_INLINE void horizon_predict_vfp(const float *A_h, const float *x, const float *b0, const float *b1,
+                                           float *xp) {  // NOLINT(readability-non-const-parameter): the asm's VSTM writes it
     const float *m = A_h + 6;  // column 1 comes first: see below
     __asm__ volatile(
         "vldmia %[x], {s18-s23}\n\t"
@@ -151,11 +152,14 @@ DPC_ALWAYS_INLINE void horizon_predict_vfp(const float *A_h, const float *x, con
 /// column, every later input term fused in turn.
 DPC_ALWAYS_INLINE float horizon_advance_vfp(const float *A, const float *A_h_B, const float *B, const float *carried,
                                             const float *fresh, float keep, const float *leaving,
-                                            const float *entering, float *carried_next, float *fresh_next) {
+                                            const float *entering,
+                                            float *carried_next,  // NOLINT(readability-non-const-parameter): the asm's VSTM writes it
+                                            float *fresh_next) {  // NOLINT(readability-non-const-parameter): the asm's VSTM writes it
     const float *m = A + 12, *ahb = A_h_B, *b = B;  // columns 1 and 0 of A are read first, downwards
-    std::uint32_t keep_bits, probe_bits;  // through core registers
+    std::uint32_t keep_bits = 0u, probe_bits = 0u;  // through core registers
     std::memcpy(&keep_bits, &keep, sizeof keep);
     const std::uint32_t zero_bits = 0u;
+    // NOLINTBEGIN(cppcoreguidelines-init-variables): bound to s registers, set by the first asm statement that names them
     register float a0 asm("s0");
     register float a1 asm("s1");
     register float a2 asm("s2");
@@ -174,6 +178,7 @@ DPC_ALWAYS_INLINE float horizon_advance_vfp(const float *A, const float *A_h_B, 
     register float f3 asm("s27");
     register float f4 asm("s28");
     register float f5 asm("s29");
+    // NOLINTEND(cppcoreguidelines-init-variables)
     __asm__ volatile(
         "vldmia %[cb], {s18-s23}\n\t"
         "vldmia %[fb], {s24-s29}\n\t"
@@ -343,7 +348,7 @@ DPC_ALWAYS_INLINE float horizon_advance_vfp(const float *A, const float *A_h_B, 
         : [nc] "r"(carried_next), [nf] "r"(fresh_next), [zero] "r"(zero_bits), "t"(a0), "t"(a1), "t"(a2), "t"(a3), "t"(a4), "t"(a5),
           "t"(f0), "t"(f1), "t"(f2), "t"(f3), "t"(f4), "t"(f5)
         : "memory", "s12", "s13", "s14", "s15", "s16", "s17", "s30", "s31");
-    float probe;
+    float probe = 0.0f;
     std::memcpy(&probe, &probe_bits, sizeof probe);
     return probe;
 }

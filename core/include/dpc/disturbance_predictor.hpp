@@ -115,6 +115,7 @@ private:
         Scalar probe = Scalar(0);
         DPC_UNROLL
         for (int i = 0; i < NU; ++i) {
+            // cppcheck-suppress uninitvar ; predicted[i] is set at the top of axis i's loop above
             prediction(i) = predicted[i];
             DPC_UNROLL
             for (int j = 0; j < Terms; ++j) {

@@ -55,7 +55,7 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(Threads REQUIRED)
 
 # Each after what it links: <target>_pic links the twins of its libraries.
-foreach(_library dpc dpc_study dpc_sim_cli dpc_designlib dpc_design_tool dpc_campaign_lib)
+foreach(_library dpc dpc_designlib dpc_study dpc_sim_cli dpc_design_tool dpc_campaign_lib)
   dpc_pic_twin(${_library} ${_library}_pic)
 endforeach()
 

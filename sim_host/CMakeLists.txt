@@ -11,9 +11,10 @@ if(NOT DPC_PYTHON_EXECUTABLE)
 endif()
 
 add_library(dpc_study STATIC study/simulation.cpp study/report.cpp study/study_file.cpp study/csv_table.cpp
-                             study/plot_script.cpp)
+                             study/plot_script.cpp study/design_schedule.cpp)
 target_include_directories(dpc_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/study)
-target_link_libraries(dpc_study PUBLIC dpc::sim dpc::dpc PRIVATE nlohmann_json::nlohmann_json)
+# dpc_designlib places a scheduled design's observer gain from its eigenvalues.
+target_link_libraries(dpc_study PUBLIC dpc::sim dpc::dpc PRIVATE nlohmann_json::nlohmann_json dpc_designlib)
 target_compile_definitions(dpc_study PRIVATE DPC_PYTHON="${DPC_PYTHON_EXECUTABLE}")
 dpc_set_warnings(dpc_study)
 dpc_host_tool(dpc_study)

@@ -26,6 +26,9 @@ add_executable(dpc_tests
   test_horizon_constant_time.cpp
   test_split_api.cpp
   test_mode_names.cpp
+  test_design_switch.cpp
+  test_bumpless.cpp
+  test_design_schedule.cpp
   c_api_from_c.c)
 target_include_directories(dpc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(dpc_tests PRIVATE DPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

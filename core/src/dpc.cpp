@@ -348,4 +348,23 @@ dpc_status_t dpc_state_telemetry(const dpc_state_t *state, dpc_telemetry_t *out)
     return DPC_OK;
 }
 
+dpc_status_t dpc_switch_config(dpc_t *ctrl, const dpc_config_t *next) {
+    if (next == nullptr) return DPC_ERR_NULL_POINTER;
+    const Lookup found = look_up(ctrl);
+    Ctl *ctl = mutable_controller(ctrl, found);
+    if (ctl == nullptr) return found.why;
+    return to_c(ctl->switch_config(dpc::params_from_config(*next)));
+}
+
+dpc_status_t dpc_state_switch(dpc_state_t *state, const dpc_constants_t *from, const dpc_constants_t *to) {
+    if (state == nullptr) return DPC_ERR_NULL_POINTER;
+    const ConstantsLookup old_design = look_up(from);
+    if (old_design.why != DPC_OK) return old_design.why;
+    const ConstantsLookup new_design = look_up(to);
+    if (new_design.why != DPC_OK) return new_design.why;
+    const dpc_status_t why = check_state(state);
+    if (why != DPC_OK) return why;
+    return to_c(dpc::switch_state<Ctl>(*old_design.constants, *new_design.constants, storage_of(state)->state));
+}
+
 }  // extern "C"

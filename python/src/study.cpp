@@ -45,7 +45,7 @@ py::dict run(const LoadedStudy &loaded, py::object controller, const std::string
     sim::SimResult r;
     {
         py::gil_scoped_release unlocked;
-        r = sim::run_simulation(s.study, p);
+        r = sim::run_simulation(s.study, p, s.schedule);
     }
     if (!ok(r.init_status))
         raise_status(static_cast<dpc_status_t>(r.init_status), "simulate", nullptr, sim::rejection_message(r));

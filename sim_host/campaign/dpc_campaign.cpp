@@ -196,6 +196,11 @@ int main(int argc, char **argv) {
             std::fprintf(stderr, "dpc_campaign: error: %s\n", error.c_str());
             return kExitUsage;
         }
+        if (!spec.base.schedule.empty()) {  // a campaign varies the plant under one design
+            std::fprintf(stderr, "dpc_campaign: error: %s: controller.schedule: not supported by a campaign\n",
+                         config.c_str());
+            return kExitUsage;
+        }
     }
     if (steps > 0) spec.base.study.steps = steps;
     spec.study_id = study_fingerprint(spec.base);

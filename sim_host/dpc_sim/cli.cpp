@@ -259,6 +259,9 @@ std::string parse_cli(const std::vector<std::string> &args, CliOptions &out) {
     if (config) {
         const std::string error = read_study_file(*config, out.study);
         if (!error.empty()) return error;
+        if (!out.study.schedule.empty() && (out.compare || have_controller))
+            return std::string(out.compare ? "--compare" : "--controller") + " changes the mode, which " + *config +
+                   "'s controller.schedule keeps: drop it";
     }
     for (Group g : {Group::ModelAndPlant, Group::PlantOnly, Group::Controller, Group::Measurement})
         for (const Override &o : overrides)

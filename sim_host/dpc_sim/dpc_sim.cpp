@@ -46,7 +46,7 @@ int run_one(const LoadedStudy &study, Precision precision, const fs::path &dir, 
         std::fprintf(stderr, "dpc_sim: error: cannot create %s: %s\n", dir.c_str(), ec.message().c_str());
         return kExitWriteFailed;
     }
-    const SimResult r = run_simulation(study.study, precision);
+    const SimResult r = run_simulation(study.study, precision, study.schedule);
     if (!dpc::ok(r.init_status)) {
         std::fprintf(stderr, "dpc_sim: error: %s\n", rejection_message(r).c_str());
         return kExitUsage;

@@ -32,6 +32,8 @@ public:
     /// A sample without measurement, bridged by the controller's model.
     virtual Status step_dropout(const D::VecX &x_ref, const D::VecU *u_ff, D::VecU &u) = 0;
     virtual Telemetry telemetry() const = 0;
+    /// Another design from the next step on, the histories kept (dpc_switch_config).
+    virtual Status switch_to(const Study<double> &design) = 0;
 };
 
 /// Double precision, straight through the C++ core.
@@ -52,6 +54,11 @@ public:
     Telemetry telemetry() const override {
         const auto &t = ctl_.telemetry();
         return {t.dhat, t.dpred, t.chi, t.xp};
+    }
+    Status switch_to(const Study<double> &design) override {
+        ParamsD p;
+        const Status derived = study_controller_params<double>(design, p);
+        return ok(derived) ? ctl_.switch_config(p) : derived;
     }
 
 private:
@@ -103,6 +110,11 @@ public:
         }
         return out;
     }
+    Status switch_to(const Study<double> &design) override {
+        dpc_config_t cfg;
+        const Status derived = study_controller_config(design, cfg);
+        return ok(derived) ? static_cast<Status>(dpc_switch_config(&ctl_, &cfg)) : derived;
+    }
 
 private:
     dpc_t ctl_;
@@ -119,20 +131,29 @@ std::unique_ptr<ControllerUnderTest> make_controller(const Study<double> &s, Pre
     return std::make_unique<CApiController>(s);
 }
 
+/// The loop's feedforward u_ff(k+h) = B^+ (x_d(k+h+1) - A x_d(k+h)) on the model of `s`, if it asks for one.
+Status configure_feedforward(const Study<double> &s, ReferenceFeedforward<double, 6, 3> &ff) {
+    if (!s.controller.feedforward) return Status::Ok;
+    ParamsD model;
+    const Status st = study_controller_params<double>(s, model);
+    if (!ok(st)) return st;
+    return ff.configure(model.A, model.B) ? Status::Ok : Status::NonFiniteConfig;
+}
+
 }  // namespace
 
-SimResult run_simulation(const Study<double> &s, Precision precision) {
+SimResult run_simulation(const Study<double> &s, Precision precision, const DesignSchedule &schedule) {
     std::vector<Sample> samples;
     samples.reserve(static_cast<size_t>(s.steps > 0 ? s.steps : 0));
     SimResult r = simulate(s, precision, [&samples](const Sample &row) {
         samples.push_back(row);
         return true;
-    });
+    }, schedule);
     r.samples = std::move(samples);
     return r;
 }
 
-SimResult simulate(const Study<double> &s, Precision precision, const SampleSink &sink) {
+SimResult simulate(const Study<double> &s, Precision precision, const SampleSink &sink, const DesignSchedule &schedule) {
     SimResult r;
     r.study = s;
     r.precision = precision;
@@ -151,12 +172,8 @@ SimResult simulate(const Study<double> &s, Precision precision, const SampleSink
 
     r.init_stage = "feedforward";
     ReferenceFeedforward<double, 6, 3> ff;
-    if (s.controller.feedforward) {
-        ParamsD model;
-        r.init_status = study_controller_params<double>(s, model);
-        if (ok(r.init_status) && !ff.configure(model.A, model.B)) r.init_status = Status::NonFiniteConfig;
-        if (!ok(r.init_status)) return r;
-    }
+    r.init_status = configure_feedforward(s, ff);
+    if (!ok(r.init_status)) return r;
     r.init_stage = "measurement";
     MeasurementNoise<double> noise;
     if (!noise.configure(s.measurement.noise_angle_rad, s.measurement.noise_rate_rad_s, s.measurement.noise_seed)) {
@@ -169,7 +186,21 @@ SimResult simulate(const Study<double> &s, Precision precision, const SampleSink
     const long lead = reference_lead(s.controller.mode, r.delay_steps);
 
     D::VecX last_measured = D::VecX::Zero();
+    const ControllerSettings<double> *settings = &s.controller;  // the design running: the study's, then the schedule's
+    size_t next_switch = 0;
     for (long k = 0; k < s.steps; ++k) {
+        if (next_switch < schedule.size() && schedule[next_switch].sample == k) {
+            const Study<double> &design = schedule[next_switch++].design;
+            Status st = ctl->switch_to(design);
+            if (ok(st)) st = configure_feedforward(design, ff);
+            if (!ok(st)) {
+                r.stop_status = st;
+                r.stopped_at = k;
+                r.stop_reason = "the scheduled design switch was refused";
+                break;
+            }
+            settings = &design.controller;
+        }
         const D::VecX x = plant->state();
         const bool dropped = s.measurement.dropped(k);
         // the noise stream advances at every sample, measured or not, so that a gap does
@@ -178,8 +209,8 @@ SimResult simulate(const Study<double> &s, Precision precision, const SampleSink
         if (!dropped) last_measured = measured;
         const D::VecX x_ref = ref.at_sample(k + lead);
         D::VecU u_ff, u;
-        if (s.controller.feedforward) u_ff = ff.input(ref.at_sample(k + lead + 1), x_ref);
-        const D::VecU *ff_used = s.controller.feedforward ? &u_ff : nullptr;
+        if (settings->feedforward) u_ff = ff.input(ref.at_sample(k + lead + 1), x_ref);
+        const D::VecU *ff_used = settings->feedforward ? &u_ff : nullptr;
         const Status st = !dropped ? ctl->step(measured, x_ref, ff_used, u)
                           : s.measurement.dropout_handling == DropoutHandling::HoldLast
                               ? ctl->step(last_measured, x_ref, ff_used, u)

@@ -7,6 +7,7 @@
 #include <functional>
 #include <vector>
 
+#include "design_schedule.hpp"
 #include "dpc/status.hpp"
 #include "sim/study.hpp"
 
@@ -40,13 +41,17 @@ struct SimResult {
 };
 
 /// Runs the study and keeps every sample. Never throws for a controller or model error:
-/// those are reported in init_status / stop_status and end the run.
-SimResult run_simulation(const Study<double> &study, Precision precision);
+/// those are reported in init_status / stop_status and end the run. At each entry of
+/// `schedule` the controller switches to its design before that sample's step
+/// (dpc_switch_config); a refused switch ends the run like a rejected step. The loop's
+/// feedforward then follows the design (its flag and its model).
+SimResult run_simulation(const Study<double> &study, Precision precision, const DesignSchedule &schedule = {});
 
 /// Receives each sample as it is recorded; returning false ends the run after it.
 using SampleSink = std::function<bool(const Sample &)>;
 
 /// The same run, handing each sample to `sink` instead of keeping it (samples stays empty).
-SimResult simulate(const Study<double> &study, Precision precision, const SampleSink &sink);
+SimResult simulate(const Study<double> &study, Precision precision, const SampleSink &sink,
+                   const DesignSchedule &schedule = {});
 
 }  // namespace dpc::sim

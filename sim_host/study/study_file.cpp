@@ -272,7 +272,69 @@ Discretization discretization_from(const std::string &name) {
     return name == "euler" ? Discretization::Euler : Discretization::ZeroOrderHold;
 }
 
-void read_controller(const json &j, Study<double> &s) {
+/// The schedule's design path as the file wrote it, for messages.
+std::string quoted(const json &path) { return path.dump(); }
+
+/// Where a design may differ from the scenario's controller: not in what a switch keeps.
+void check_switchable(const Study<double> &scenario, const Study<double> &design, const json &path,
+                      const std::string &where) {
+    const auto differs = [&](const char *key, double theirs, double ours, const char *why) {
+        if (!(theirs == ours))
+            fail(where, "design file " + quoted(path) + " has " + key + " " + json(theirs).dump() + ", the scenario " +
+                            json(ours).dump() + ": " + why);
+    };
+    differs("sample_period_s", design.sample_period_s, scenario.sample_period_s,
+            "a switch keeps the sample period (a new loop rate is a new controller)");
+    differs("delay_s", design.delay_s, scenario.delay_s, "a switch keeps the delay (the plant's, not the design's)");
+    if (design.controller.mode != scenario.controller.mode)
+        fail(where, "design file " + quoted(path) + " has controller.mode \"" + mode_name(design.controller.mode) +
+                        "\", the scenario \"" + mode_name(scenario.controller.mode) +
+                        "\": a switch keeps the mode (another mode is another controller)");
+}
+
+/// controller.schedule: [{"time_s": t, "design": "file.json"}, ...], times increasing (at
+/// least a sample apart) within the run, design paths relative to base_dir.
+void read_schedule(const json &j, const std::string &where, const std::string &base_dir, const Study<double> &s,
+                   DesignSchedule &out) {
+    if (!j.is_array()) fail(where, "expected an array of {\"time_s\": t, \"design\": \"file.json\"}, got " + type_name(j));
+    const double T = s.sample_period_s, run_s = T * static_cast<double>(s.steps);
+    DesignSchedule schedule;
+    for (size_t i = 0; i < j.size(); ++i) {
+        Object entry(j[i], where + "[" + std::to_string(i) + "]");
+        const std::string why = "an entry needs time_s and design";
+        const json &time = entry.require("time_s", why);
+        const json &path = entry.require("design", why);
+        entry.finish();
+        ScheduledDesign d;
+        d.time_s = number(time, entry.key_path("time_s"));
+        if (!(d.time_s >= 0 && d.time_s < run_s))
+            fail(entry.key_path("time_s"), "expected a time within the run, 0 <= t < " + json(run_s).dump() +
+                                               " s (steps * sample_period_s), got " + time.dump());
+        const double samples = d.time_s / T;
+        d.sample = std::lround(samples);
+        if (std::fabs(samples - static_cast<double>(d.sample)) > 1e-9 * std::max(1.0, samples))
+            d.sample = static_cast<long>(std::ceil(samples));
+        if (!schedule.empty() && !(d.sample > schedule.back().sample))
+            fail(entry.key_path("time_s"), "expected a time after the previous entry's " +
+                                               json(schedule.back().time_s).dump() +
+                                               " s (at least one sample later), got " + time.dump());
+        if (!path.is_string() || path.get<std::string>().empty())
+            fail(entry.key_path("design"), "expected the path of a design file, got " + type_name(path));
+        const fs::path p = path.get<std::string>();
+        d.path = fs::absolute(p.is_absolute() || base_dir.empty() ? p : fs::path(base_dir) / p).lexically_normal().string();
+        std::error_code ec;
+        if (!fs::is_regular_file(d.path, ec))
+            fail(entry.key_path("design"), "no design file " + quoted(path) + " (looked for " + d.path + ")");
+        const std::string error = read_scheduled_design(d.path, d.design);
+        if (!error.empty()) fail(entry.key_path("design"), "design file " + quoted(path) + " refused: " + error);
+        check_switchable(s, d.design, path, entry.key_path("design"));
+        schedule.push_back(std::move(d));
+    }
+    out = std::move(schedule);
+}
+
+void read_controller(const json &j, const std::string &base_dir, LoadedStudy &out) {
+    Study<double> &s = out.study;
     Object o(j, "controller");
     ControllerSettings<double> &c = s.controller;
     if (const json *v = o.find("mode")) {
@@ -290,6 +352,7 @@ void read_controller(const json &j, Study<double> &s) {
         c.filter_pole = number_in(*v, o.key_path("filter_pole"), 0, 1, false, true, "a pole p with 0 <= p < 1");
     if (const json *v = o.find("max_dropouts"))
         c.max_dropouts = static_cast<std::uint32_t>(integer_in(*v, o.key_path("max_dropouts"), 0, 65535));
+    if (const json *v = o.find("schedule")) read_schedule(*v, o.key_path("schedule"), base_dir, s, out.schedule);
     o.finish();
     for (int i = 0; i < 3; ++i)
         if (!(c.u_min(i) <= c.u_max(i)))
@@ -374,7 +437,7 @@ void read_study(const json &root, const std::string &base_dir, LoadedStudy &out)
     if (!plant_delay_given) s.plant.delay_s = s.delay_s;
     if (!plant_discretization_given) s.plant.discretization = s.discretization;
     if (plant != nullptr) read_plant(*plant, s);
-    if (const json *v = o.find("controller")) read_controller(*v, s);
+    if (const json *v = o.find("controller")) read_controller(*v, base_dir, out);
     if (const json *v = o.find("reference")) read_reference(*v, base_dir, out);
     if (const json *v = o.find("disturbance")) read_disturbance(*v, base_dir, out);
     if (const json *v = o.find("measurement")) read_measurement(*v, s);
@@ -488,6 +551,11 @@ std::string study_to_json(const LoadedStudy &loaded) {
                        {"feedforward", c.feedforward},
                        {"filter_pole", c.filter_pole},
                        {"max_dropouts", c.max_dropouts}};
+    if (!loaded.schedule.empty()) {
+        ordered schedule = ordered::array();
+        for (const ScheduledDesign &d : loaded.schedule) schedule.push_back({{"time_s", d.time_s}, {"design", d.path}});
+        j["controller"]["schedule"] = schedule;
+    }
     const PlantSettings<double> &p = s.plant;
     j["plant"] = {{"kind", plant_kind_name(p.kind)},
                   {"heli", heli_to_json(p.heli)},

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "design_schedule.hpp"
 #include "sim/study.hpp"
 
 namespace dpc::sim {
@@ -20,6 +21,7 @@ struct LoadedStudy {
     std::vector<std::shared_ptr<const std::vector<double>>> tables;
     std::string reference_csv;    ///< path the reference table came from ("" for terms)
     std::string disturbance_csv;  ///< path the disturbance table came from ("" for terms)
+    DesignSchedule schedule{};    ///< controller.schedule: the designs switched to during the run
 };
 
 /// Reads `path` over the paper study's defaults (fields a file leaves out keep them; the

@@ -31,6 +31,7 @@
 
 #include "dpc/config_check.hpp"
 #include "dpc/delay_predictor.hpp"
+#include "dpc/design_switch.hpp"
 #include "dpc/disturbance_observer.hpp"
 #include "dpc/disturbance_predictor.hpp"
 #include "dpc/finite.hpp"
@@ -435,6 +436,21 @@ private:
 
     Constants own_constants_;
     State own_state_;
+
+public:
+    /// Non-real-time, not for every period: another design (gains, observer, predictor,
+    /// filter, model) from the next step on, keeping the physical histories
+    /// (design_switch.hpp). Validates p in full, forms its constants aside, re-forms the
+    /// state; on any failure the controller is unchanged. Before init: NotInitialized.
+    Status switch_config(const Params &p) {
+        if (!own_constants_.initialized) return Status::NotInitialized;
+        Constants next;
+        const Status valid = init_constants(p, next);
+        if (!ok(valid)) return valid;
+        const Status s = switch_state<Controller>(own_constants_, next, own_state_);
+        if (ok(s)) own_constants_ = next;
+        return s;
+    }
 };
 
 }  // namespace dpc

@@ -64,6 +64,7 @@ public:
     }
 
     const MatUU &L_B() const { return L_B_; }
+    const MatUX &L() const { return L_; }
 
 private:
     MatUX L_;

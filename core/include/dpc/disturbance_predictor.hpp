@@ -39,6 +39,7 @@ public:
     /// order <= h - 2 where the predictor is used, 0 < omega0 T < 2.
     void configure(Scalar sample_period_s, int delay_steps, int order, Scalar omega0_rad_s) {
         T_ = sample_period_s;
+        order_ = order;
         Scalar omega_power = Scalar(1), T_power = Scalar(1);
         for (int j = 0; j < kTerms; ++j) {
             omega_power *= omega0_rad_s;
@@ -78,11 +79,14 @@ public:
 
     const Coeffs &gains_times_T() const { return gain_T_; }       ///< a_j T (zero above r)
     const Coeffs &horizon_coefficients() const { return horizon_; }  ///< C_p (zero above r)
+    int order() const { return order_; }                             ///< r
+    Scalar sample_period_s() const { return T_; }                    ///< [s] T
 
 private:
     Scalar T_ = Scalar(0);
     Coeffs gain_T_ = Coeffs::Zero();
     Coeffs horizon_ = Coeffs::Zero();
+    int order_ = 0;
 };
 
 }  // namespace dpc

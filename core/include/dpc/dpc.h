@@ -14,7 +14,8 @@
  * Real-time class
  *   dpc_step, dpc_step_dropout, dpc_telemetry, dpc_safe_command: real-time, bounded and
  *   data-independent.
- *   dpc_init, dpc_reset, dpc_config_paper, dpc_heli_model, dpc_delay_steps: init-time.
+ *   dpc_init, dpc_reset, dpc_switch_config, dpc_config_paper, dpc_heli_model, dpc_delay_steps:
+ *   init-time.
  *   dpc_status_str, dpc_mode_str, dpc_reference_lead: pure, callable any time.
  *
  * Typical loop (one period T):
@@ -289,6 +290,36 @@ dpc_status_t dpc_state_step(const dpc_constants_t *constants, dpc_state_t *state
 
 /** As dpc_telemetry, for a state. */
 dpc_status_t dpc_state_telemetry(const dpc_state_t *state, dpc_telemetry_t *out);
+
+/* ----- Switching designs without a bump ------------------------------------------------ */
+
+/** Changes a running controller's design, from its next step on: gains, observer, predictor
+ *  (order and omega0), robustness filter, model (A, B, Md), limits and max_dropouts, while
+ *  keeping what the plant is still responding to: the commands actually sent, the state
+ *  used last and the predictions. What the new design needs from the past is re-formed from
+ *  them: the input histories under the new trim, the horizon sum under the new A and B, the
+ *  observer so that its estimate dhat continues, the predictor's estimates truncated to the
+ *  new order, and the filter from the correction last applied (so p = 0 -> p > 0 does not
+ *  jump). Bumpless in this sense: the next command is the one the new design computes from
+ *  the same physical past, not the one a fresh dpc_init would (docs/switching.md).
+ *  mode, delay_steps and T must stay: the delay is the plant's and does not change with a
+ *  payload or a gain; a new mode or loop rate is a new controller (dpc_init).
+ *  Init-time, not for every period: O(DPC_MAX_DELAY + h) vector operations and a
+ *  dpc_constants_t-sized temporary on the stack (figures in docs/switching.md).
+ *  Errors, the first that applies: DPC_ERR_NULL_POINTER, _MISALIGNED, _NOT_INITIALIZED, every
+ *  error of dpc_init for *next (same order), DPC_ERR_SWITCH_MODE, _SWITCH_DELAY,
+ *  _SWITCH_SAMPLE_PERIOD, _SWITCH_OVERFLOW (a re-formed value not finite). On any error no
+ *  byte of *ctrl changes. Before the first step since dpc_init or dpc_reset it is dpc_init
+ *  with *next. */
+dpc_status_t dpc_switch_config(dpc_t *ctrl, const dpc_config_t *next);
+
+/** As dpc_switch_config for the split API: *state, stepped so far with *from, re-formed to be
+ *  stepped with *to from now on (both constants filled by dpc_constants_init, e.g. two
+ *  precomputed designs in flash; neither is written). Errors: DPC_ERR_NULL_POINTER,
+ *  _MISALIGNED, _NOT_INITIALIZED (either constants, or the state never reset), then
+ *  _SWITCH_MODE, _SWITCH_DELAY, _SWITCH_SAMPLE_PERIOD, _SWITCH_OVERFLOW; on error *state is
+ *  unchanged. Init-time. */
+dpc_status_t dpc_state_switch(dpc_state_t *state, const dpc_constants_t *from, const dpc_constants_t *to);
 
 #ifdef __cplusplus
 }

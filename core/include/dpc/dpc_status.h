@@ -41,12 +41,20 @@ typedef enum {
                                               rounding over the horizon by max_{p<=h} ||A^p||_inf > 1000,
                                               more than the constant-time sum may; build with
                                               -DDPC_HORIZON=direct for such a model */
-    DPC_ERR_DROPOUT_LIMIT = -22          /**< dpc_step_dropout: more than max_dropouts samples in a row without a
+    DPC_ERR_DROPOUT_LIMIT = -22,         /**< dpc_step_dropout: more than max_dropouts samples in a row without a
                                               measurement, or none since dpc_init / dpc_reset */
+    DPC_ERR_SWITCH_MODE = -23,           /**< dpc_switch_config: the new configuration has another mode (another
+                                              controller structure, not a design switch) */
+    DPC_ERR_SWITCH_DELAY = -24,          /**< dpc_switch_config: the new configuration has another delay_steps; the
+                                              delay is the plant's and does not change with the design */
+    DPC_ERR_SWITCH_SAMPLE_PERIOD = -25,  /**< dpc_switch_config: the new configuration has another T; a new loop
+                                              rate is a new controller (dpc_init), not a switch */
+    DPC_ERR_SWITCH_OVERFLOW = -26        /**< dpc_switch_config: re-forming the state for the new design gave a
+                                              NaN/Inf (the new model or gains on the kept histories) */
 } dpc_status_t;
 
 /** The most negative status: the codes are DPC_STATUS_MIN .. DPC_OK, every one in use. */
-#define DPC_STATUS_MIN DPC_ERR_DROPOUT_LIMIT
+#define DPC_STATUS_MIN DPC_ERR_SWITCH_OVERFLOW
 
 #ifdef __cplusplus
 }

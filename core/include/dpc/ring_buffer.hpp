@@ -53,6 +53,12 @@ public:
         return Window{data_ + head_, first_count, data_, count - first_count};
     }
 
+    /// Every value v becomes f(v), ages unchanged (a design switch re-forms a history).
+    template <typename F>
+    void transform_each(F &&f) {
+        for (T &v : data_) v = f(static_cast<const T &>(v));
+    }
+
 private:
     T data_[Capacity];
     int head_ = 0;

@@ -31,6 +31,10 @@ enum class Status : int {
     BadFilterPole = DPC_ERR_FILTER_POLE,
     HorizonAmplification = DPC_ERR_HORIZON_AMPLIFICATION,
     DropoutLimit = DPC_ERR_DROPOUT_LIMIT,
+    SwitchMode = DPC_ERR_SWITCH_MODE,
+    SwitchDelay = DPC_ERR_SWITCH_DELAY,
+    SwitchSamplePeriod = DPC_ERR_SWITCH_SAMPLE_PERIOD,
+    SwitchOverflow = DPC_ERR_SWITCH_OVERFLOW,
 };
 
 constexpr bool ok(Status s) { return s == Status::Ok; }
@@ -65,6 +69,13 @@ constexpr const char *status_string(Status s) {
         case Status::DropoutLimit:
             return "no measurement to bridge from: more than max_dropouts samples in a row without one, or none "
                    "since init or reset; step rejected";
+        case Status::SwitchMode: return "a design switch keeps the mode; another mode is a new controller (init)";
+        case Status::SwitchDelay:
+            return "a design switch keeps the delay h (the plant's, unchanged by a payload or a gain); switch refused";
+        case Status::SwitchSamplePeriod:
+            return "a design switch keeps the sample period T; a new loop rate is a new controller (init)";
+        case Status::SwitchOverflow:
+            return "re-forming the state for the new design overflowed (NaN or Inf); switch refused";
     }
     return "unknown status code";
 }

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "design_limits.hpp"
+#include "design_section.hpp"
 #include "strict_json.hpp"
 
 namespace dpc::design {
@@ -52,15 +53,6 @@ void read_lqr(const json &j, DesignFile &f) {
     f.lqr = true;
 }
 
-void read_observer_eigenvalues(const json &j, const std::string &where, DesignFile &f) {
-    if (!j.is_array() || j.size() != 3)
-        fail(where, "expected 3 eigenvalues of I - L B (one per axis), got " +
-                        (j.is_array() ? std::to_string(j.size()) + " entries" : type_name(j)));
-    for (int i = 0; i < 3; ++i)
-        f.observer_eigenvalues(i) = number_in(j[static_cast<size_t>(i)], where + "[" + std::to_string(i) + "]", -1, 1,
-                                              true, true, "a real eigenvalue mu with |mu| < 1");
-    f.place_observer = true;
-}
 
 void read_required(const json &j, Requirements &r) {
     Object o(j, "design.required_margins");
@@ -150,7 +142,8 @@ void read_design(const json &j, const json &root, DesignFile &f) {
     }
     if (const json *v = o.find("observer_eigenvalues")) {
         check_not_given(root, "L", "observer_eigenvalues");
-        read_observer_eigenvalues(*v, o.key_path("observer_eigenvalues"), f);
+        f.observer_eigenvalues = sim::read_observer_eigenvalues(*v, o.key_path("observer_eigenvalues"));
+        f.place_observer = true;
     }
     if (const json *v = o.find("required_margins")) read_required(*v, f.required);
     if (const json *v = o.find("search")) read_search(*v, f.search);

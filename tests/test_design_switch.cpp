@@ -1,0 +1,277 @@
+// Switching designs without a bump (design_switch.hpp): what a switch re-forms, checked
+// against its definition on a closed loop of the paper study (the horizon sum under the new
+// A, B and trim from the commands actually sent, the observer's estimate continued, the
+// predictor truncated, the filter from the correction last applied), the identity switch,
+// and the C API: a refused switch leaves every byte as it was, the split API switches alike.
+#include <doctest/doctest.h>
+
+#include <cfloat>
+#include <cstring>
+#include <memory>
+#include <vector>
+
+#include "dpc/c_config.hpp"
+#include "dpc/dpc.h"
+#include "sim/plant/discrete_plant.hpp"
+#include "support/paper_fixture.hpp"
+#include "support/same_bits.hpp"
+
+using namespace dpc;
+using namespace dpc::test;
+
+namespace {
+
+using Ctl = ControllerD<>;
+
+/// Another design on another model: a 12 kg helicopter (A, B and the trim change), K
+/// scaled, the predictor one order lower, the robustness filter on.
+sim::Study<double> heavier_study() {
+    sim::Study<double> s = paper_study();
+    s.model.mass = 12;
+    s.model.C_mr = 4.6;
+    s.controller.K *= 1.1;
+    s.controller.predictor_order = 1;
+    s.controller.omega0_rad_s = 0.3;
+    s.controller.filter_pole = 0.9;
+    return s;
+}
+ParamsD heavier_design() {
+    ParamsD p;
+    REQUIRE(sim::study_controller_params<double>(heavier_study(), p) == Status::Ok);
+    return p;
+}
+
+/// The paper loop on the split C++ API (its State is open to the test), recording the
+/// commands sent and the disturbance predictions Dhat the horizon inputs carry.
+struct Loop {
+    ParamsD p = paper_params();
+    Ctl::Constants constants;
+    Ctl::State state;
+    sim::DiscretePlant<double, 64> plant;
+    sim::Reference<double> ref = paper_reference();
+    sim::Disturbance<double> dist = paper_disturbance();
+    std::vector<VecU> sent, predicted;
+    long k = 0;
+
+    Loop() {
+        REQUIRE(Ctl::init_constants(p, constants) == Status::Ok);
+        Ctl::reset_state(constants, state);
+        REQUIRE(plant.configure(p.A, p.B, p.trim_input, p.delay_steps, VecX::Zero()));
+    }
+    VecU step() {
+        VecU u;
+        const VecX x_ref = ref.at_sample(k + p.delay_steps);
+        REQUIRE(Ctl::step_state(constants, state, plant.state(), x_ref, nullptr, u) == Status::Ok);
+        sent.push_back(u);
+        predicted.push_back(Ctl::telemetry_of(state).dpred);
+        plant.advance(u, dist);
+        ++k;
+        return u;
+    }
+};
+
+}  // namespace
+
+TEST_CASE("switch: the horizon sum is re-formed from the commands sent, under the new A, B and trim") {
+    Loop loop;
+    while (loop.k < 3000) loop.step();
+    const ParamsD next = heavier_design();
+    Ctl::Constants to;
+    REQUIRE(Ctl::init_constants(next, to) == Status::Ok);
+    REQUIRE(switch_state<Ctl>(loop.constants, to, loop.state) == Status::Ok);
+    // S = sum_{i<h} A'^i B' (u(k-1-i) + M_d' + Dhat(k-1-i)), by powers, as its definition reads
+    VecX S = VecX::Zero();
+    MatXU A_i_B = next.B;
+    for (int i = 0; i < next.delay_steps; ++i) {
+        const size_t j = static_cast<size_t>(loop.k - 1 - i);
+        S += A_i_B * (loop.sent[j] + next.trim_input + loop.predicted[j]);
+        A_i_B = next.A * A_i_B;
+    }
+    const auto &h = loop.state.horizon[loop.state.horizon_current];
+    CHECK(max_abs_diff(VecX(h.block[0] + h.block[1]), S) <= 1e-12 * S.cwiseAbs().maxCoeff());
+    CHECK(h.filled == next.delay_steps);  // a complete block, the shape of the initial state
+    for (int age = 0; age < next.delay_steps; ++age) {
+        const size_t j = static_cast<size_t>(loop.k - 1 - age);
+        CHECK(max_abs_diff(loop.state.net_input.newest(age), VecU(loop.sent[j] + next.trim_input)) <= 1e-14);
+    }
+    // and the next step predicts with it: xp = A'^h x + S
+    loop.constants = to;
+    loop.p = next;
+    const VecX x = loop.plant.state();
+    loop.step();
+    const VecX expected = state_power(next.A, next.delay_steps) * x + S;
+    CHECK(max_abs_diff(Ctl::telemetry_of(loop.state).xp, expected) <= 1e-12);
+}
+
+TEST_CASE("switch: the observer's estimate continues, the predictor is truncated, the filter starts from the last correction") {
+    Loop loop;
+    while (loop.k < 2500) loop.step();
+    const Ctl::State before = loop.state;
+    const ParamsD next = heavier_design();
+    Ctl::Constants to;
+    REQUIRE(Ctl::init_constants(next, to) == Status::Ok);
+    REQUIRE(switch_state<Ctl>(loop.constants, to, loop.state) == Status::Ok);
+    const Ctl::State &s = loop.state;
+
+    // the predictor: order 2 -> 1, the orders kept bit for bit, the one above exactly zero
+    const auto &xi_before = before.predictor[before.predictor_current];
+    const auto &xi = s.predictor[s.predictor_current];
+    for (int axis = 0; axis < 3; ++axis) {
+        CHECK(xi(axis, 0) == xi_before(axis, 0));
+        CHECK(xi(axis, 1) == xi_before(axis, 1));
+        for (int j = 2; j < Ctl::Predictor::kTerms; ++j) CHECK(xi(axis, j) == 0.0);
+    }
+    CHECK(xi_before.col(2).cwiseAbs().maxCoeff() > 0);  // there was something to truncate
+    // the filter: e_f = chi - xp of the last step, the correction it applied
+    const VecX applied = before.last.chi - before.predictions.newest(0);
+    CHECK(s.filtered_error[s.filter_current] == applied);
+    CHECK(applied.cwiseAbs().maxCoeff() > 0);
+
+    // the observer: the next estimate is dhat(k) moved by L' times the new model's one-step error
+    const VecX x_k = s.state_used;
+    const VecU acting = s.input_acting;  // u(k-h) + M_d' at k
+    const VecU dhat_k = s.last.dhat;
+    loop.constants = to;
+    loop.p = next;
+    const VecX x_next = loop.plant.state();
+    loop.step();
+    const VecU expected = dhat_k + next.L * (x_next - next.A * x_k - next.B * (acting + dhat_k));
+    CHECK(max_abs_diff(Ctl::telemetry_of(loop.state).dhat, expected) <= 1e-12);
+    CHECK(max_abs_diff(acting, VecU(before.input_acting + (next.trim_input - paper_params().trim_input))) <= 1e-14);
+}
+
+TEST_CASE("switch to the same design: the histories keep their bits and the loop goes on as if none happened") {
+    Loop a, b;
+    while (a.k < 2000) {
+        a.step();
+        b.step();
+    }
+    REQUIRE(switch_state<Ctl>(b.constants, b.constants, b.state) == Status::Ok);
+    for (int age = 0; age < Ctl::Capacity; ++age) {
+        CHECK(same_bits(a.state.net_input.newest(age), b.state.net_input.newest(age)));
+        CHECK(same_bits(a.state.horizon_input.newest(age), b.state.horizon_input.newest(age)));
+        CHECK(same_bits(a.state.predictions.newest(age), b.state.predictions.newest(age)));
+    }
+    double worst = 0;
+    for (int k = 0; k < 500; ++k) worst = std::max(worst, max_abs_diff(a.step(), b.step()));
+    CHECK(worst <= 1e-12);  // only the re-accumulated horizon sum and the observer's z differ, by rounding
+}
+
+TEST_CASE("switch before the first step is init with the new design") {
+    Loop a;
+    const ParamsD next = heavier_design();
+    Ctl::Constants to;
+    REQUIRE(Ctl::init_constants(next, to) == Status::Ok);
+    Ctl::State fresh;
+    Ctl::reset_state(to, fresh);
+    REQUIRE(switch_state<Ctl>(a.constants, to, a.state) == Status::Ok);
+    VecU u_switched, u_fresh;
+    const VecX x = 0.01 * VecX::Ones(), x_ref = VecX::Zero();
+    REQUIRE(Ctl::step_state(to, a.state, x, x_ref, nullptr, u_switched) == Status::Ok);
+    REQUIRE(Ctl::step_state(to, fresh, x, x_ref, nullptr, u_fresh) == Status::Ok);
+    CHECK(u_switched == u_fresh);
+}
+
+namespace {
+
+/// A paper controller (C API) 200 steps into a small oscillation.
+std::unique_ptr<dpc_t> running_controller(const dpc_config_t &cfg) {
+    auto ctl = std::make_unique<dpc_t>();
+    std::memset(ctl.get(), 0, sizeof *ctl);
+    REQUIRE(dpc_init(ctl.get(), &cfg) == DPC_OK);
+    for (long k = 0; k < 200; ++k) {
+        float x[6], x_ref[6] = {}, u[3];
+        for (int i = 0; i < 6; ++i) x[i] = static_cast<float>(0.05 * wobble(k, i));
+        REQUIRE(dpc_step(ctl.get(), x, x_ref, nullptr, u) == DPC_OK);
+    }
+    return ctl;
+}
+
+dpc_config_t heavier_config() {
+    dpc_config_t cfg;
+    REQUIRE(sim::study_controller_config(heavier_study(), cfg) == Status::Ok);
+    return cfg;
+}
+
+}  // namespace
+
+TEST_CASE("dpc_switch_config: a refused switch leaves every byte of the controller as it was") {
+    dpc_config_t paper;
+    dpc_config_paper(&paper);
+    struct Case {
+        const char *what;
+        dpc_status_t expected;
+        void (*change)(dpc_config_t &);
+    };
+    const Case cases[] = {
+        {"another mode", DPC_ERR_SWITCH_MODE, [](dpc_config_t &c) { c.mode = DPC_MODE_CORRECTED; }},
+        {"another delay within capacity", DPC_ERR_SWITCH_DELAY, [](dpc_config_t &c) { c.delay_steps = 20; }},
+        {"a delay beyond capacity", DPC_ERR_DELAY_RANGE, [](dpc_config_t &c) { c.delay_steps = DPC_MAX_DELAY + 1; }},
+        {"another sample period", DPC_ERR_SWITCH_SAMPLE_PERIOD, [](dpc_config_t &c) { c.T = 0.02f; }},
+        {"an unstable K", DPC_ERR_CLOSED_LOOP_UNSTABLE, [](dpc_config_t &c) { c.K[0] = -5.0f; }},
+        {"a NaN in L", DPC_ERR_NONFINITE_CONFIG, [](dpc_config_t &c) { c.L[3] = NAN; }},
+        {"a trim that overflows the re-formed histories", DPC_ERR_SWITCH_OVERFLOW,
+         [](dpc_config_t &c) { c.Md[0] = c.Md[1] = c.Md[2] = FLT_MAX; }},
+    };
+    for (const Case &c : cases) {
+        CAPTURE(c.what);
+        const std::unique_ptr<dpc_t> ctl = running_controller(paper);
+        const dpc_t before = *ctl;
+        dpc_config_t next = heavier_config();
+        c.change(next);
+        CHECK(dpc_switch_config(ctl.get(), &next) == c.expected);
+        CHECK(std::memcmp(&before, ctl.get(), sizeof before) == 0);
+        CHECK(std::string(dpc_status_str(c.expected)).find("unknown") == std::string::npos);
+    }
+    const std::unique_ptr<dpc_t> ctl = running_controller(paper);
+    const dpc_t before = *ctl;
+    CHECK(dpc_switch_config(ctl.get(), nullptr) == DPC_ERR_NULL_POINTER);
+    CHECK(std::memcmp(&before, ctl.get(), sizeof before) == 0);
+    dpc_t fresh{};
+    const dpc_t fresh_before = fresh;
+    CHECK(dpc_switch_config(&fresh, &paper) == DPC_ERR_NOT_INITIALIZED);
+    CHECK(std::memcmp(&fresh_before, &fresh, sizeof fresh) == 0);
+    CHECK(dpc_switch_config(nullptr, &paper) == DPC_ERR_NULL_POINTER);
+    CHECK(std::string(dpc_status_str(DPC_ERR_SWITCH_DELAY)).find("delay") != std::string::npos);
+    CHECK(std::string(dpc_status_str(DPC_ERR_SWITCH_MODE)).find("mode") != std::string::npos);
+    CHECK(std::string(dpc_status_str(DPC_ERR_SWITCH_SAMPLE_PERIOD)).find("sample period") != std::string::npos);
+}
+
+TEST_CASE("dpc_state_switch: the split API switches as dpc_switch_config does, and refuses alike") {
+    dpc_config_t paper;
+    dpc_config_paper(&paper);
+    const dpc_config_t heavier = heavier_config();
+    auto from = std::make_unique<dpc_constants_t>(), to = std::make_unique<dpc_constants_t>();
+    REQUIRE(dpc_constants_init(from.get(), &paper) == DPC_OK);
+    REQUIRE(dpc_constants_init(to.get(), &heavier) == DPC_OK);
+    auto state = std::make_unique<dpc_state_t>();
+    REQUIRE(dpc_state_reset(state.get(), from.get()) == DPC_OK);
+    auto ctl = std::make_unique<dpc_t>();
+    REQUIRE(dpc_init(ctl.get(), &paper) == DPC_OK);
+    float x[6], x_ref[6] = {}, u[3], us[3];
+    for (long k = 0; k < 300; ++k) {
+        for (int i = 0; i < 6; ++i) x[i] = static_cast<float>(0.05 * wobble(k, i));
+        REQUIRE(dpc_step(ctl.get(), x, x_ref, nullptr, u) == DPC_OK);
+        REQUIRE(dpc_state_step(from.get(), state.get(), x, x_ref, nullptr, us) == DPC_OK);
+    }
+    dpc_config_t other_delay = heavier;
+    other_delay.delay_steps = 25;
+    auto wrong = std::make_unique<dpc_constants_t>();
+    REQUIRE(dpc_constants_init(wrong.get(), &other_delay) == DPC_OK);
+    const dpc_state_t before = *state;
+    CHECK(dpc_state_switch(state.get(), from.get(), wrong.get()) == DPC_ERR_SWITCH_DELAY);
+    CHECK(std::memcmp(&before, state.get(), sizeof before) == 0);
+    dpc_constants_t never{};
+    CHECK(dpc_state_switch(state.get(), from.get(), &never) == DPC_ERR_NOT_INITIALIZED);
+    CHECK(dpc_state_switch(state.get(), nullptr, to.get()) == DPC_ERR_NULL_POINTER);
+    CHECK(std::memcmp(&before, state.get(), sizeof before) == 0);
+
+    REQUIRE(dpc_switch_config(ctl.get(), &heavier) == DPC_OK);
+    REQUIRE(dpc_state_switch(state.get(), from.get(), to.get()) == DPC_OK);
+    for (long k = 300; k < 400; ++k) {
+        for (int i = 0; i < 6; ++i) x[i] = static_cast<float>(0.05 * wobble(k, i));
+        REQUIRE(dpc_step(ctl.get(), x, x_ref, nullptr, u) == DPC_OK);
+        REQUIRE(dpc_state_step(to.get(), state.get(), x, x_ref, nullptr, us) == DPC_OK);
+        CHECK(std::memcmp(u, us, sizeof u) == 0);
+    }
+}

@@ -15,6 +15,7 @@ nav:
   - Studies and scenario files: studies.md
   - Design: design.md
   - Robustness: robustness.md
+  - Switching designs: switching.md
   - The C API: c-api.md
   - Python: python.md
   - Firmware: firmware.md

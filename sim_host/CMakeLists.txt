@@ -44,6 +44,11 @@ target_link_libraries(dpc_bench PRIVATE dpc_study)
 target_include_directories(dpc_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/bench)
 dpc_set_warnings(dpc_bench)
 
+# What a design switch costs against a step and an init (docs/switching.md's table).
+add_executable(dpc_switch_cost switch_cost/dpc_switch_cost.cpp)
+target_link_libraries(dpc_switch_cost PRIVATE dpc_study)
+dpc_set_warnings(dpc_switch_cost)
+
 # The host tools' one thread pool (parallel/parallel.hpp).
 find_package(Threads REQUIRED)
 add_library(dpc_parallel INTERFACE)

@@ -115,7 +115,7 @@ void check_bumpless(const char *label, const dpc_config_t &from, const dpc_confi
 TEST_CASE("bumpless: paper -> robust and back mid-scenario, the switch adds no transient that a fresh init would") {
     const dpc_config_t paper = design_config("paper.json"), robust = design_config("robust.json");
     std::printf("| switch | jump at k_s: switched / (a) / (b) | max jump over 1 s | peak error over 1 s [deg] | "
-                "max |u - u_b| over 1 s: switched / (a) |\n");
+                "max abs(u - u_b) over 1 s: switched / (a) |\n|---|---|---|---|---|\n");
     check_bumpless("paper -> robust", paper, robust, 4500, true);
     check_bumpless("robust -> paper", robust, paper, 4500, true);
     check_bumpless("paper -> robust", paper, robust, 5000, false);

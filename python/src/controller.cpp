@@ -81,6 +81,15 @@ void bind_controller(py::module_ &m) {
             },
             py::arg("x_ref"), py::arg("u_ff") = py::none(), "dpc_step_dropout: a sample without measurement")
         .def("reset", [](Controller &c) { dpc_reset(&c.ctl); }, "dpc_reset: back to sample 0")
+        .def(
+            "switch",
+            [](Controller &c, const dpc_config_t &next) {
+                const dpc_status_t s = dpc_switch_config(&c.ctl, &next);
+                if (s != DPC_OK) raise_status(s, "Controller.switch");  // the controller runs on unchanged
+                c.config = next;
+            },
+            py::arg("config"),
+            "dpc_switch_config: another design from the next step on, without a bump (same mode, delay and T)")
         .def("telemetry", &telemetry, "dpc_telemetry: what the last accepted step computed (a dict)")
         .def(
             "safe_command",

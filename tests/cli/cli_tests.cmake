@@ -43,3 +43,9 @@ dpc_cli_test(delay_flag 0 --delay 0.2 --steps 100 --out @OUT@)
 dpc_cli_test(plant_delay_beyond_capacity 2 --plant-delay 5 --steps 100 --out @OUT@)
 set_tests_properties(cli_plant_delay_beyond_capacity PROPERTIES ENVIRONMENT
   "EXPECT_STDERR=plant configuration is rejected: .*\\(plant\\.delay_s = 5, sample_period_s = 0\\.01\\)")
+# A design schedule: the shipped example runs; --compare (every mode) is refused with it.
+dpc_cli_test(config_design_switch 0 --config ${DPC_SCENARIOS}/design_switch.json --steps 4100 --out @OUT@)
+set_tests_properties(cli_config_design_switch PROPERTIES ENVIRONMENT "EXPECT_FILES=trajectory.csv|study.json")
+dpc_cli_test(schedule_with_compare 2 --config ${DPC_SCENARIOS}/design_switch.json --compare --out @OUT@)
+set_tests_properties(cli_schedule_with_compare PROPERTIES ENVIRONMENT
+  "EXPECT_STDERR=--compare changes the mode, which .*design_switch\\.json's controller\\.schedule keeps: drop it")

@@ -10,6 +10,7 @@
 //              Inf, huge, subnormal, raw bit patterns);
 //   burst      up to 64 steps with a small oscillating state, to reach k >= h and wrap
 //              the histories quickly;
+//   switch     dpc_switch_config with a configuration read as for init;
 //   reset, telemetry, safe command.
 // The target is one of two controller slots, NULL, or a pointer 1..15 bytes off the
 // 16-byte boundary. Float arrays are always float-aligned: a misaligned float pointer is
@@ -28,7 +29,11 @@
 //     it must then take the same next step (status, command and telemetry bit for bit), and
 //     afterwards be byte for byte the same;
 //   - telemetry reports the last accepted command and the count of accepted steps, all
-//     finite; dpc_reset makes the controller byte for byte what dpc_init left.
+//     finite; dpc_reset makes the controller byte for byte what dpc_init left (after a
+//     switch: what the first reset since it left);
+//   - a refused dpc_switch_config leaves every byte as it was; an accepted one keeps the
+//     mode, the delay and the sample period, the count of steps and the last command, and
+//     the later commands keep to the new configuration's limits.
 //
 // dpc_step_dropout has dpc_step's contract without x: it runs through the same run_step()
 // checks, with DPC_ERR_DROPOUT_LIMIT one more way to be rejected unchanged.
@@ -142,6 +147,7 @@ struct SlotModel {
     bool running = false;      ///< a dpc_init succeeded on this storage
     dpc_config_t config{};     ///< the configuration it runs
     dpc_t after_init{};        ///< the storage right after that init
+    bool after_init_known = false;  ///< false after a switch, until the next reset shows the bytes
     std::uint32_t steps = 0;   ///< accepted steps since init or reset
     float last_u[3] = {0, 0, 0};  ///< the last accepted command (zeros before the first)
 };
@@ -280,17 +286,29 @@ const dpc_config_t *read_config(Reader &in, dpc_config_t &cfg) {
     return &cfg;
 }
 
-void run_init(Harness &h, Reader &in, const Target &t) {
-    dpc_config_t cfg;
-    const dpc_config_t *c = read_config(in, cfg);
+/// A call that takes a configuration (dpc_init, dpc_switch_config) on target t: the
+/// configuration read, the call made, its status checked and counted, and no write behind a
+/// misaligned pointer. `before` is the slot as it was.
+template <typename Call>
+dpc_status_t run_config_call(Harness &h, Reader &in, const Target &t, const char *outside, dpc_config_t &cfg,
+                             const dpc_config_t *&c, dpc_t &before, Call call) {
+    c = read_config(in, cfg);
     const Untouched others(t, false);
-    dpc_t before;
     if (t.slot >= 0) before = *h.slot[t.slot];
-    const dpc_status_t s = dpc_init(t.self, c);
-    if (!is_status(s)) fail("dpc_init returned a value outside dpc_status_t", h.op, s);
+    const dpc_status_t s = call(t.self, c);
+    if (!is_status(s)) fail(outside, h.op, s);
     count_status(h, s);
     check_status_text(s, h.op);
     others.check(h.op, s);
+    return s;
+}
+
+void run_init(Harness &h, Reader &in, const Target &t) {
+    dpc_config_t cfg;
+    const dpc_config_t *c = nullptr;
+    dpc_t before;
+    const dpc_status_t s = run_config_call(h, in, t, "dpc_init returned a value outside dpc_status_t", cfg, c, before,
+                                           [](dpc_t *self, const dpc_config_t *config) { return dpc_init(self, config); });
     if (t.slot < 0) {
         if (s == DPC_OK) fail("dpc_init accepted a NULL or misaligned controller", h.op, s);
         return;
@@ -303,6 +321,7 @@ void run_init(Harness &h, Reader &in, const Target &t) {
     m.running = true;
     m.config = *c;
     m.after_init = *h.slot[t.slot];
+    m.after_init_known = true;
     m.steps = 0;
     m.last_u[0] = m.last_u[1] = m.last_u[2] = 0.0f;
 }
@@ -427,6 +446,10 @@ void run_reset(Harness &h, const Target &t) {
         if (!same_bytes(&before, h.slot[t.slot], sizeof(dpc_t))) fail("dpc_reset changed uninitialized storage", h.op, 0);
         return;
     }
+    if (!m.after_init_known) {  // reset after a switch: the new configuration's sample 0, from now on
+        m.after_init = *h.slot[t.slot];
+        m.after_init_known = true;
+    }
     if (!same_bytes(&m.after_init, h.slot[t.slot], sizeof(dpc_t)))
         fail("dpc_reset did not return the controller to its state after dpc_init", h.op, 0);
     m.steps = 0;
@@ -480,7 +503,31 @@ void run_safe_command(Harness &h, Reader &in, const Target &t) {
     check_command(h.model[t.slot], u, h.op, s);
 }
 
-enum class Op : std::uint8_t { Init, Step, Burst, Reset, Telemetry, SafeCommand, Dropout, Count };
+void run_switch(Harness &h, Reader &in, const Target &t) {
+    dpc_config_t cfg;
+    const dpc_config_t *c = nullptr;
+    dpc_t before;
+    const dpc_status_t s =
+        run_config_call(h, in, t, "dpc_switch_config returned a value outside dpc_status_t", cfg, c, before,
+                        [](dpc_t *self, const dpc_config_t *config) { return dpc_switch_config(self, config); });
+    const bool running = t.slot >= 0 && h.model[t.slot].running;
+    if (s != DPC_OK) {
+        if (t.slot >= 0 && !same_bytes(&before, h.slot[t.slot], sizeof(dpc_t)))
+            fail("a refused dpc_switch_config changed the storage", h.op, s);
+        return;
+    }
+    if (!running) fail("dpc_switch_config succeeded without a running controller", h.op, s);
+    SlotModel &m = h.model[t.slot];
+    if (c->mode != m.config.mode || c->delay_steps != m.config.delay_steps || !same_bytes(&c->T, &m.config.T, sizeof c->T))
+        fail("dpc_switch_config accepted another mode, delay or sample period", h.op, s);
+    dpc_telemetry_t tel;
+    if (dpc_telemetry(h.slot[t.slot], &tel) != DPC_OK || tel.steps != m.steps || !same_bytes(tel.u, m.last_u, sizeof m.last_u))
+        fail("dpc_switch_config changed the count of steps or the last command", h.op, s);
+    m.config = *c;
+    m.after_init_known = false;
+}
+
+enum class Op : std::uint8_t { Init, Step, Burst, Reset, Telemetry, SafeCommand, Dropout, Switch, Count };
 
 }  // namespace
 
@@ -503,6 +550,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
             case Op::Telemetry: run_telemetry(h, in, t); break;
             case Op::SafeCommand: run_safe_command(h, in, t); break;
             case Op::Dropout: run_fuzzed_dropout(h, in, t); break;
+            case Op::Switch: run_switch(h, in, t); break;
             case Op::Count: break;
         }
         ++h.op;
@@ -512,7 +560,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     print(h.op);
     print(", overflow replays ");
     print(h.overflow_replays);
-    print("; statuses of init and step:");
+    print("; statuses of init, step and switch:");
     for (int i = 0; i < kStatusSlots; ++i) {
         if (h.status_count[i] == 0) continue;
         print(" ");

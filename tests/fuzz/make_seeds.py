@@ -5,7 +5,7 @@ kind, every target and the overflow path, for libFuzzer to mutate from."""
 import os
 import struct
 
-INIT, STEP, BURST, RESET, TELEMETRY, SAFE, DROPOUT = range(7)
+INIT, STEP, BURST, RESET, TELEMETRY, SAFE, DROPOUT, SWITCH = range(8)
 SLOT0, SLOT1, NULL = b"\x00", b"\x0c", b"\x0d"
 SPECIALS = {"0": 0, "-0": 1, "1": 2, "-1": 3, "nan": 4, "-nan": 5, "inf": 6, "-inf": 7, "max": 8,
             "-max": 9, "min": 10, "denorm": 11, "-denorm": 12, "1e-30": 13, "1e19": 14, "1e30": 15}
@@ -31,8 +31,8 @@ def init_paper(target=SLOT0):
     return op(INIT, target, b"\x00")
 
 
-def init_variant(delay, mode, order, gain_byte, limits, target=SLOT0, filter_byte=0, max_dropouts=5):
-    return op(INIT, target, bytes([2, delay - 1, mode, order, filter_byte, max_dropouts, gain_byte, 1 if limits else 0]))
+def init_variant(delay, mode, order, gain_byte, limits, target=SLOT0, filter_byte=0, max_dropouts=5, code=INIT):
+    return op(code, target, bytes([2, delay - 1, mode, order, filter_byte, max_dropouts, gain_byte, 1 if limits else 0]))
 
 
 def step(x, x_ref, u_ff=None, flags=0, target=SLOT0):
@@ -81,6 +81,13 @@ seeds = {
     + dropout(small, [special("inf")] * 3) + dropout(small, flags=2) + dropout(small, flags=8) + dropout(small, target=NULL)
     + init_variant(30, 0, 2, 128, False, filter_byte=60, max_dropouts=5) + burst(40)
     + b"".join(dropout(small) for _ in range(7)) + burst(3),
+    # Switches that run (the paper's mode and delay, other gains, filter, order and limits) and
+    # those refused (another delay, another mode, garbage, NULL, no controller), then a reset.
+    "design_switch": b"\xaa" + op(SWITCH, SLOT0, b"\x00") + init_paper() + burst(100)
+    + init_variant(30, 0, 1, 200, True, filter_byte=50, code=SWITCH) + burst(40)
+    + init_variant(10, 0, 1, 128, False, code=SWITCH) + init_variant(30, 2, 1, 128, False, code=SWITCH)
+    + op(SWITCH, SLOT0, b"\x03" + bytes(range(256)) * 2) + op(SWITCH, SLOT0, b"\x04") + op(SWITCH, SLOT0, b"\x00")
+    + burst(20) + op(RESET, SLOT0) + op(RESET, SLOT0) + burst(5) + op(SWITCH, NULL, b"\x00"),
     "short_delays": b"\x77" + init_variant(1, 1, 0, 100, False) + burst(5) + init_variant(2, 0, 0, 100, True)
     + burst(9) + init_variant(64, 0, 4, 130, False) + burst(140),
 }

@@ -140,9 +140,9 @@ dpc_status_t dpc_reference_lead(dpc_mode_t mode, uint16_t delay_steps, uint16_t 
  *  and the fixed part. The library checks at compile time that the controller fits with
  *  < 256 B to spare. */
 #if DPC_HORIZON_DIRECT
-#define DPC_STORAGE_BYTES ((120u * DPC_MAX_DELAY + 32u * (DPC_MAX_ORDER + 1u) + 1060u + 15u) / 16u * 16u)
+#define DPC_STORAGE_BYTES ((120u * DPC_MAX_DELAY + 32u * (DPC_MAX_ORDER + 1u) + 1076u + 15u) / 16u * 16u)
 #else
-#define DPC_STORAGE_BYTES ((48u * DPC_MAX_DELAY + 32u * (DPC_MAX_ORDER + 1u) + 1184u + 15u) / 16u * 16u)
+#define DPC_STORAGE_BYTES ((48u * DPC_MAX_DELAY + 32u * (DPC_MAX_ORDER + 1u) + 1200u + 15u) / 16u * 16u)
 #endif
 
 /** Every function taking a dpc_t checks that it sits on this boundary (DPC_ERR_MISALIGNED
@@ -256,10 +256,10 @@ dpc_status_t dpc_safe_command(const dpc_t *self, float u_out[3]);
  *  Bytes of dpc_state_t at the built capacity, a multiple of 16: 48 B per delay sample
  *  (three histories), 24 B per predictor term and the fixed part. */
 #if DPC_HORIZON_DIRECT
-#define DPC_CONSTANTS_BYTES ((72u * DPC_MAX_DELAY + 8u * (DPC_MAX_ORDER + 1u) + 808u + 15u) / 16u * 16u)
+#define DPC_CONSTANTS_BYTES ((72u * DPC_MAX_DELAY + 8u * (DPC_MAX_ORDER + 1u) + 824u + 15u) / 16u * 16u)
 #define DPC_STATE_BYTES ((48u * DPC_MAX_DELAY + 24u * (DPC_MAX_ORDER + 1u) + 224u + 15u) / 16u * 16u)
 #else
-#define DPC_CONSTANTS_BYTES ((8u * (DPC_MAX_ORDER + 1u) + 880u + 15u) / 16u * 16u)
+#define DPC_CONSTANTS_BYTES ((8u * (DPC_MAX_ORDER + 1u) + 896u + 15u) / 16u * 16u)
 #define DPC_STATE_BYTES ((48u * DPC_MAX_DELAY + 24u * (DPC_MAX_ORDER + 1u) + 320u + 15u) / 16u * 16u)
 #endif
 

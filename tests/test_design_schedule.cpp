@@ -101,6 +101,14 @@ TEST_CASE("a broken schedule entry is one message naming the scenario file, the 
         CHECK(out.study.steps == 17);
         CHECK(out.schedule.empty());
     }
+    // a design whose L is both given and placed: the design tool's rule, in the scenario's message
+    write_text(dir / "both_L.json", R"({"controller": {"L": [[0, 0, 0, 1, 0, 0], [0, 0, 0, 0, 4, 0], [0, 0, 0, 0, 0, 10]]},
+                                      "design": {"observer_eigenvalues": [0.9, 0.9, 0.9]}})");
+    write_text(dir / "scenario.json", R"({"controller": {"schedule": [{"time_s": 1, "design": "both_L.json"}]}})");
+    LoadedStudy both;
+    const std::string both_error = read_study_file((dir / "scenario.json").string(), both);
+    CHECK(both_error.find("controller.schedule[0].design: design file \"both_L.json\" refused: " + (dir / "both_L.json").string() +
+                          ": controller.L: given, but design.observer_eigenvalues makes it") != std::string::npos);
     // a design file the study reader refuses: its own message, inside the scenario's
     write_text(dir / "broken.json", R"({"controller": {"K": [[1]]}})");
     write_text(dir / "scenario.json", R"({"controller": {"schedule": [{"time_s": 1, "design": "broken.json"}]}})");

@@ -1,5 +1,8 @@
 #include "design_schedule.hpp"
 
+#include <fstream>
+#include <sstream>
+
 #include <nlohmann/json.hpp>
 
 #include "design_section.hpp"
@@ -28,6 +31,10 @@ std::string read_scheduled_design(const std::string &path, Study<double> &design
             fail("design.lqr", "a scheduled design needs its K given in controller.K (dpc_design --header prints it)");
         for (const char *tool_key : {"description", "required_margins", "search"}) o.find(tool_key);  // dpc_design's
         if (const json *v = o.find("observer_eigenvalues")) {
+            std::ifstream in(path, std::ios::binary);
+            std::stringstream text;
+            text << in.rdbuf();
+            check_not_given(json::parse(text.str(), nullptr, true, true), "L", "observer_eigenvalues");
             const design::VecU mu = read_observer_eigenvalues(*v, o.key_path("observer_eigenvalues"));
             ControllerParams<double, 6, 3> model;
             const Status st = study_controller_params<double>(s, model);

@@ -1,5 +1,6 @@
-// The one reading of a design section's observer_eigenvalues, shared by dpc_design's design
-// files and the scenario schedule's designs (design_schedule.hpp). Host only.
+// What dpc_design's design files and the scenario schedule's designs (design_schedule.hpp)
+// read alike in a design section: the observer's eigenvalues, and the rule that a gain the
+// design makes is not also given. Host only.
 #pragma once
 
 #include <string>
@@ -21,6 +22,15 @@ inline Eigen::Vector3d read_observer_eigenvalues(const strict_json::json &j, con
         mu(i) = number_in(j[static_cast<size_t>(i)], where + "[" + std::to_string(i) + "]", -1, 1, true, true,
                           "a real eigenvalue mu with |mu| < 1");
     return mu;
+}
+
+/// A gain the design makes must not also be given in the controller section of the file's
+/// root: one fact, one home.
+inline void check_not_given(const strict_json::json &root, const char *key, const char *made_by) {
+    const auto c = root.find("controller");
+    if (c != root.end() && c->is_object() && c->contains(key))
+        strict_json::fail(std::string("controller.") + key,
+                          std::string("given, but design.") + made_by + " makes it: give one of the two");
 }
 
 }  // namespace dpc::sim

@@ -24,9 +24,9 @@
 // a new controller, not a switch). Every re-formed value is computed and probed before
 // anything is written: a non-finite one refuses the switch with nothing changed.
 //
-// Not real-time and not for every period: O(Capacity NU + h NX (NX + NU)) operations, about
-// a hundred microseconds' worth on a Cortex-M7 for the paper's h = 30 (docs/switching.md).
-// No heap, no exceptions: callable from firmware between two steps.
+// Not real-time and not for every period: O(Capacity NU + h NX (NX + NU)) operations, five
+// steps' worth on the host for the paper's h = 30 (docs/switching.md). No heap, no
+// exceptions: callable from firmware between two steps.
 #pragma once
 
 #include "dpc/finite.hpp"

@@ -124,24 +124,16 @@ void read_search(const json &j, SearchSettings &s) {
     o.finish();
 }
 
-/// A gain the design makes must not also be given: one fact, one home.
-void check_not_given(const json &root, const char *key, const char *made_by) {
-    const auto c = root.find("controller");
-    if (c != root.end() && c->is_object() && c->contains(key))
-        fail(std::string("controller.") + key,
-             std::string("given, but design.") + made_by + " makes it: give one of the two");
-}
-
 void read_design(const json &j, const json &root, DesignFile &f) {
     Object o(j, "design");
     if (const json *v = o.find("description"))
         if (!v->is_string()) fail("design.description", "expected a string, got " + type_name(*v));
     if (const json *v = o.find("lqr")) {
-        check_not_given(root, "K", "lqr");
+        sim::check_not_given(root, "K", "lqr");
         read_lqr(*v, f);
     }
     if (const json *v = o.find("observer_eigenvalues")) {
-        check_not_given(root, "L", "observer_eigenvalues");
+        sim::check_not_given(root, "L", "observer_eigenvalues");
         f.observer_eigenvalues = sim::read_observer_eigenvalues(*v, o.key_path("observer_eigenvalues"));
         f.place_observer = true;
     }

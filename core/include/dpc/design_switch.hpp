@@ -46,70 +46,97 @@ void horner_horizon_sum(const MatXX &A, const MatXU &B, const History &inputs, c
     for (int age = h - 1; age >= 0; --age) sum = (A * sum + B * (inputs.newest(age) + trim_change)).eval();
 }
 
+/// Ok if a state stepped with `from` may go on with `to`, else why not.
+template <typename Controller>
+Status switchable(const typename Controller::Constants &from, const typename Controller::Constants &to) {
+    if (!from.initialized || !to.initialized) return Status::NotInitialized;
+    if (from.mode != to.mode) return Status::SwitchMode;
+    if (from.h != to.h) return Status::SwitchDelay;
+    if (!(from.predictor.sample_period_s() == to.predictor.sample_period_s())) return Status::SwitchSamplePeriod;
+    return Status::Ok;
+}
+
+/// What a switch writes into the state, formed before anything is written.
+template <typename Controller>
+struct Reformed {
+    typename Controller::VecU trim_change;        ///< M_d' - M_d, added to every input history entry
+    typename Controller::VecX horizon_sum;        ///< S under A', B' (0 in a mode without prediction)
+    typename Controller::VecU input_acting;       ///< u(k-h) + M_d'
+    typename Controller::VecU observer_z;         ///< z'(k+1)
+    typename Controller::Predictor::State xihat;  ///< truncated to the new order
+    typename Controller::VecX applied_correction; ///< chi(k) - xp(k), the filter's new e_f
+};
+
+/// Every re-formed value into r (see the top of this file). True when all of them, and every
+/// re-formed history entry, are finite.
+template <typename Controller>
+bool reform(const typename Controller::Constants &from, const typename Controller::Constants &to,
+            const typename Controller::State &s, Reformed<Controller> &r) {
+    using Scalar = typename Controller::Scalar;
+    r.trim_change = to.trim - from.trim;
+    Scalar probe = nonfinite_probe(r.trim_change);
+    for (int age = 0; age < Controller::Capacity; ++age)
+        probe += nonfinite_probe(s.net_input.newest(age) + r.trim_change) +
+                 nonfinite_probe(s.horizon_input.newest(age) + r.trim_change);
+    r.horizon_sum.setZero();
+    if (predicts_state(to.mode)) horner_horizon_sum(to.A, to.B, s.horizon_input, r.trim_change, to.h, r.horizon_sum);
+    r.input_acting = s.input_acting + r.trim_change;
+    const typename Controller::VecU &dhat = s.last.dhat;
+    r.observer_z = to.observer.L() * (to.A * s.state_used + to.B * (r.input_acting + dhat)) - dhat;
+    r.xihat = s.predictor[s.predictor_current];
+    for (int j = to.predictor.order() + 1; j < Controller::Predictor::kTerms; ++j) r.xihat.col(j).setZero();
+    r.applied_correction = s.last.chi - s.predictions.newest(0);
+    probe += nonfinite_probe(r.horizon_sum) + nonfinite_probe(r.input_acting) + nonfinite_probe(r.observer_z) +
+             nonfinite_probe(r.xihat) + nonfinite_probe(r.applied_correction);
+    return probe == Scalar(0);
+}
+
+/// Writes r into s: the histories under the new trim, the horizon sum as a complete block,
+/// the observer, the predictor and the filter.
+template <typename Controller>
+void commit(const typename Controller::Constants &to, const Reformed<Controller> &r, typename Controller::State &s) {
+    using VecU = typename Controller::VecU;
+    if (!(r.trim_change.array() == typename Controller::Scalar(0)).all()) {  // an unchanged trim keeps every bit
+        const VecU change = r.trim_change;
+        s.net_input.transform_each([&change](const VecU &v) { return VecU(v + change); });
+        s.horizon_input.transform_each([&change](const VecU &v) { return VecU(v + change); });
+    }
+    if constexpr (Controller::Horizon::has_state) {
+        if (predicts_state(to.mode)) {
+            typename Controller::Horizon::State complete = to.horizon.initial_state();
+            complete.block[complete.fresh] = r.horizon_sum;
+            s.horizon[0] = s.horizon[1] = complete;
+            s.horizon_current = 0;
+        }
+    }
+    s.input_acting = r.input_acting;
+    s.observer.z = r.observer_z;
+    s.predictor[0] = s.predictor[1] = r.xihat;
+    s.predictor_current = 0;
+    if (corrects_prediction(to.mode)) {
+        s.filtered_error[0] = s.filtered_error[1] = r.applied_correction;
+        s.filter_current = 0;
+    }
+}
+
 }  // namespace detail
 
 /// Re-forms state s, which `from` has been stepping, for the constants `to` (see the top of
 /// this file). Ok, or: NotInitialized (either constants), SwitchMode, SwitchDelay,
 /// SwitchSamplePeriod, SwitchOverflow; on any of them s is unchanged. The caller then steps s
-/// with `to`. Init-time.
+/// with `to`. Before the first step since reset, s becomes `to`'s sample 0. Init-time.
 template <typename Controller>
 Status switch_state(const typename Controller::Constants &from, const typename Controller::Constants &to,
                     typename Controller::State &s) {
-    using VecX = typename Controller::VecX;
-    using VecU = typename Controller::VecU;
-    using Horizon = typename Controller::Horizon;
-    using Scalar = typename Controller::Scalar;
-    if (!from.initialized || !to.initialized) return Status::NotInitialized;
-    if (from.mode != to.mode) return Status::SwitchMode;
-    if (from.h != to.h) return Status::SwitchDelay;
-    if (!(from.predictor.sample_period_s() == to.predictor.sample_period_s())) return Status::SwitchSamplePeriod;
-    if (s.last.steps == 0) {  // nothing has happened since reset: the new design's sample 0
+    const Status why = detail::switchable<Controller>(from, to);
+    if (!ok(why)) return why;
+    if (s.last.steps == 0) {
         Controller::reset_state(to, s);
         return Status::Ok;
     }
-    const Mode mode = to.mode;
-    const int h = to.h;
-    const VecU trim_change = to.trim - from.trim;
-
-    // Everything re-formed, into locals first (the histories are probed here and rewritten
-    // below by the same arithmetic).
-    Scalar probe = nonfinite_probe(trim_change);
-    for (int age = 0; age < Controller::Capacity; ++age)
-        probe += nonfinite_probe(s.net_input.newest(age) + trim_change) +
-                 nonfinite_probe(s.horizon_input.newest(age) + trim_change);
-    VecX horizon_sum = VecX::Zero();
-    if (predicts_state(mode)) detail::horner_horizon_sum(to.A, to.B, s.horizon_input, trim_change, h, horizon_sum);
-    const VecU input_acting = s.input_acting + trim_change;
-    const VecU &dhat = s.last.dhat;
-    const VecU z_next = (to.observer.L() * (to.A * s.state_used + to.B * (input_acting + dhat)) - dhat).eval();
-    typename Controller::Predictor::State xihat = s.predictor[s.predictor_current];
-    for (int j = to.predictor.order() + 1; j < Controller::Predictor::kTerms; ++j) xihat.col(j).setZero();
-    const VecX applied_correction = s.last.chi - s.predictions.newest(0);
-    probe += nonfinite_probe(horizon_sum) + nonfinite_probe(input_acting) + nonfinite_probe(z_next) +
-             nonfinite_probe(xihat) + nonfinite_probe(applied_correction);
-    if (!(probe == Scalar(0))) return Status::SwitchOverflow;
-
-    // The commit.
-    if (!(trim_change.array() == Scalar(0)).all()) {  // an unchanged trim keeps every bit (and sign of zero)
-        s.net_input.transform_each([&trim_change](const VecU &v) { return VecU(v + trim_change); });
-        s.horizon_input.transform_each([&trim_change](const VecU &v) { return VecU(v + trim_change); });
-    }
-    if constexpr (Horizon::has_state) {
-        if (predicts_state(mode)) {
-            typename Horizon::State complete = to.horizon.initial_state();
-            complete.block[complete.fresh] = horizon_sum;
-            s.horizon[0] = s.horizon[1] = complete;
-            s.horizon_current = 0;
-        }
-    }
-    s.input_acting = input_acting;
-    s.observer.z = z_next;
-    s.predictor[0] = s.predictor[1] = xihat;
-    s.predictor_current = 0;
-    if (corrects_prediction(mode)) {
-        s.filtered_error[0] = s.filtered_error[1] = applied_correction;
-        s.filter_current = 0;
-    }
+    detail::Reformed<Controller> reformed;
+    if (!detail::reform<Controller>(from, to, s, reformed)) return Status::SwitchOverflow;
+    detail::commit<Controller>(to, reformed, s);
     return Status::Ok;
 }
 

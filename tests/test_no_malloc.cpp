@@ -152,3 +152,39 @@ TEST_CASE("the double-precision C++ core at capacity 250 and order 4 performs no
     CHECK(all_ok);
     CHECK(allocations == 0);
 }
+
+TEST_CASE("design switches, object and split API, accepted and refused, perform no allocation") {
+    static dpc_t ctl;
+    static dpc_constants_t from, to;
+    static dpc_state_t state;
+    dpc_config_t paper, next;
+    dpc_config_paper(&paper);
+    next = paper;
+    for (float &k : next.K) k *= 1.2f;
+    next.filter_pole = 0.5f;
+    next.predictor_order = 1;
+    dpc_config_t other_delay = next;
+    other_delay.delay_steps = 20;
+    bool all_ok = true;
+    long allocations = -1;
+    {
+        HeapBan ban;
+        all_ok &= dpc_init(&ctl, &paper) == DPC_OK;
+        all_ok &= dpc_constants_init(&from, &paper) == DPC_OK && dpc_constants_init(&to, &next) == DPC_OK;
+        all_ok &= dpc_state_reset(&state, &from) == DPC_OK;
+        float x[6], ref[6] = {0}, u[3];
+        for (long k = 0; k < 200; ++k) {
+            for (int i = 0; i < 6; ++i) x[i] = 0.01f * static_cast<float>((k + i) % 7);
+            all_ok &= dpc_step(&ctl, x, ref, nullptr, u) == DPC_OK;
+            all_ok &= dpc_state_step(&from, &state, x, ref, nullptr, u) == DPC_OK;
+        }
+        all_ok &= dpc_switch_config(&ctl, &next) == DPC_OK;
+        all_ok &= dpc_switch_config(&ctl, &other_delay) == DPC_ERR_SWITCH_DELAY;
+        all_ok &= dpc_state_switch(&state, &from, &to) == DPC_OK;
+        all_ok &= dpc_step(&ctl, x, ref, nullptr, u) == DPC_OK;
+        all_ok &= dpc_state_step(&to, &state, x, ref, nullptr, u) == DPC_OK;
+        allocations = ban.allocations();
+    }
+    CHECK(all_ok);
+    CHECK(allocations == 0);
+}

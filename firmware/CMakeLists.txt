@@ -65,6 +65,13 @@ add_test(NAME smoke COMMAND smoke)
 set_tests_properties(smoke PROPERTIES TIMEOUT 60 LABELS qemu
                      FAIL_REGULAR_EXPRESSION "FAULT:|assertion failed|abort[(][)] called")
 
+# switch_cost: what dpc_switch_config and dpc_state_switch cost on the target, with the
+# stack they need (docs/switching.md).
+mps2_add_image(switch_cost SOURCES app/switch_cost_main.c LIBRARIES dpc::dpc)
+add_test(NAME switch_cost COMMAND switch_cost)
+set_tests_properties(switch_cost PROPERTIES TIMEOUT 60 LABELS qemu
+                     FAIL_REGULAR_EXPRESSION "FAULT:|assertion failed|abort[(][)] called")
+
 # Deliberate faults: each must end in the fault report and BOARD_EXIT_FAULT (3), not in
 # a hang or QEMU's own lockup abort; a failed assert() in BOARD_EXIT_ABORT (4).
 mps2_add_image(fault_div0 SOURCES app/fault_main.c)

@@ -21,7 +21,9 @@ using namespace dpc::test;
 
 namespace {
 
-using Ctl = ControllerD<>;
+// The constant-time horizon form, named (its state is checked below), whatever the build's default.
+using Ctl = Controller<double, 6, 3, DPC_MAX_DELAY, DPC_MAX_ORDER, ConstantTimeHorizon>;
+using DirectCtl = Controller<double, 6, 3, DPC_MAX_DELAY, DPC_MAX_ORDER, DirectHorizon>;
 
 /// Another design on another model: a 12 kg helicopter (A, B and the trim change), K
 /// scaled, the predictor one order lower, the robustness filter on.
@@ -43,17 +45,18 @@ ParamsD heavier_design() {
 
 /// The paper loop on the split C++ API (its State is open to the test), recording the
 /// commands sent and the disturbance predictions Dhat the horizon inputs carry.
-struct Loop {
+template <typename Ctl>
+struct LoopOf {
     ParamsD p = paper_params();
-    Ctl::Constants constants;
-    Ctl::State state;
+    typename Ctl::Constants constants;
+    typename Ctl::State state;
     sim::DiscretePlant<double, 64> plant;
     sim::Reference<double> ref = paper_reference();
     sim::Disturbance<double> dist = paper_disturbance();
     std::vector<VecU> sent, predicted;
     long k = 0;
 
-    Loop() {
+    LoopOf() {
         REQUIRE(Ctl::init_constants(p, constants) == Status::Ok);
         Ctl::reset_state(constants, state);
         REQUIRE(plant.configure(p.A, p.B, p.trim_input, p.delay_steps, VecX::Zero()));
@@ -69,8 +72,36 @@ struct Loop {
         return u;
     }
 };
+using Loop = LoopOf<Ctl>;
 
 }  // namespace
+
+/// S = sum_{i<h} A'^i B' (u(k-1-i) + M_d' + Dhat(k-1-i)) over the loop's record, by powers, as
+/// its definition reads.
+template <typename L>
+VecX defined_horizon_sum(const L &loop, const ParamsD &next) {
+    VecX S = VecX::Zero();
+    MatXU A_i_B = next.B;
+    for (int i = 0; i < next.delay_steps; ++i) {
+        const size_t j = static_cast<size_t>(loop.k - 1 - i);
+        S += A_i_B * (loop.sent[j] + next.trim_input + loop.predicted[j]);
+        A_i_B = next.A * A_i_B;
+    }
+    return S;
+}
+
+/// After a switch at sample 3000 to the heavier design, the next step predicts
+/// xp = A'^h x + S under the new model, S from the commands sent (either horizon form).
+template <typename C>
+void check_next_prediction(LoopOf<C> &loop, const VecX &S, const ParamsD &next,
+                           const typename C::Constants &to) {
+    loop.constants = to;
+    loop.p = next;
+    const VecX x = loop.plant.state();
+    loop.step();
+    const VecX expected = state_power(next.A, next.delay_steps) * x + S;
+    CHECK(max_abs_diff(C::telemetry_of(loop.state).xp, expected) <= 1e-12);
+}
 
 TEST_CASE("switch: the horizon sum is re-formed from the commands sent, under the new A, B and trim") {
     Loop loop;
@@ -79,14 +110,7 @@ TEST_CASE("switch: the horizon sum is re-formed from the commands sent, under th
     Ctl::Constants to;
     REQUIRE(Ctl::init_constants(next, to) == Status::Ok);
     REQUIRE(switch_state<Ctl>(loop.constants, to, loop.state) == Status::Ok);
-    // S = sum_{i<h} A'^i B' (u(k-1-i) + M_d' + Dhat(k-1-i)), by powers, as its definition reads
-    VecX S = VecX::Zero();
-    MatXU A_i_B = next.B;
-    for (int i = 0; i < next.delay_steps; ++i) {
-        const size_t j = static_cast<size_t>(loop.k - 1 - i);
-        S += A_i_B * (loop.sent[j] + next.trim_input + loop.predicted[j]);
-        A_i_B = next.A * A_i_B;
-    }
+    const VecX S = defined_horizon_sum(loop, next);
     const auto &h = loop.state.horizon[loop.state.horizon_current];
     CHECK(max_abs_diff(VecX(h.block[0] + h.block[1]), S) <= 1e-12 * S.cwiseAbs().maxCoeff());
     CHECK(h.filled == next.delay_steps);  // a complete block, the shape of the initial state
@@ -94,13 +118,15 @@ TEST_CASE("switch: the horizon sum is re-formed from the commands sent, under th
         const size_t j = static_cast<size_t>(loop.k - 1 - age);
         CHECK(max_abs_diff(loop.state.net_input.newest(age), VecU(loop.sent[j] + next.trim_input)) <= 1e-14);
     }
-    // and the next step predicts with it: xp = A'^h x + S
-    loop.constants = to;
-    loop.p = next;
-    const VecX x = loop.plant.state();
-    loop.step();
-    const VecX expected = state_power(next.A, next.delay_steps) * x + S;
-    CHECK(max_abs_diff(Ctl::telemetry_of(loop.state).xp, expected) <= 1e-12);
+    check_next_prediction(loop, S, next, to);
+
+    // the direct form keeps no sum: the re-formed history is all its next prediction reads
+    LoopOf<DirectCtl> direct;
+    while (direct.k < 3000) direct.step();
+    DirectCtl::Constants direct_to;
+    REQUIRE(DirectCtl::init_constants(next, direct_to) == Status::Ok);
+    REQUIRE(switch_state<DirectCtl>(direct.constants, direct_to, direct.state) == Status::Ok);
+    check_next_prediction(direct, defined_horizon_sum(direct, next), next, direct_to);
 }
 
 TEST_CASE("switch: the observer's estimate continues, the predictor is truncated, the filter starts from the last correction") {

@@ -24,9 +24,12 @@
 // a new controller, not a switch). Every re-formed value is computed and probed before
 // anything is written: a non-finite one refuses the switch with nothing changed.
 //
-// Not real-time and not for every period: O(Capacity NU + h NX (NX + NU)) operations, five
-// steps' worth on the host for the paper's h = 30 (docs/switching.md). No heap, no
-// exceptions: callable from firmware between two steps.
+// Before the first step since reset there is no past: the state becomes the new design's
+// sample 0, as init would leave it.
+//
+// Not real-time and not for every period: O(Capacity NU + h NX (NX + NU)) operations, the
+// cost of 4 to 7 steps for the paper's h = 30 (host and Cortex-M7, docs/switching.md). No
+// heap, no exceptions: callable from firmware between two steps.
 #pragma once
 
 #include "dpc/finite.hpp"

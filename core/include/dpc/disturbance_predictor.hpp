@@ -68,6 +68,7 @@ public:
     int order() const { return order_; }
     const Coeffs &gains_times_T() const { return gain_T_; }       ///< a_j T (zero above r)
     const Coeffs &horizon_coefficients() const { return horizon_; }  ///< C_p (zero above r)
+    Scalar sample_period_s() const { return T_; }                    ///< [s] T
 
 private:
     /// The update of order Order if that is the configured one, else of a higher one.

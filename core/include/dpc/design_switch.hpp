@@ -28,8 +28,8 @@
 // sample 0, as init would leave it.
 //
 // Not real-time and not for every period: O(Capacity NU + h NX (NX + NU)) operations, the
-// cost of 4 to 7 steps for the paper's h = 30 (host and Cortex-M7, docs/switching.md). No
-// heap, no exceptions: callable from firmware between two steps.
+// cost of about 5 steps on the host and 20 on a Cortex-M7 for the paper's h = 30
+// (docs/switching.md). No heap, no exceptions: callable from firmware between two steps.
 #pragma once
 
 #include "dpc/finite.hpp"

@@ -20,8 +20,6 @@ add_executable(dpc_tests
   test_servo_lag.cpp
   test_measurement_noise.cpp
   test_dropout.cpp
-  test_campaign.cpp
-  test_campaign_merge.cpp
   test_correction_filter.cpp
   test_horizon_constant_time.cpp
   test_split_api.cpp
@@ -35,6 +33,20 @@ target_compile_definitions(dpc_tests PRIVATE DPC_SOURCE_DIR="${PROJECT_SOURCE_DI
 target_link_libraries(dpc_tests PRIVATE dpc::dpc dpc::core dpc_sim_cli dpc_campaign_lib doctest::doctest)
 dpc_set_warnings(dpc_tests)
 add_test(NAME unit COMMAND dpc_tests)
+
+# The campaign, whose runs go on several threads, as its own executable: in the coverage
+# build its counters must be atomic, or two threads tear a counter and gcov reads negative
+# counts (gcovr then refuses the report). A thread runs whichever copy of an inline function
+# the linker kept, in one executable with the other tests often a test file's, so only an
+# executable of its own keeps atomic counters, and their cost, to the code threads run.
+add_executable(dpc_campaign_tests test_main.cpp test_campaign.cpp test_campaign_merge.cpp)
+target_include_directories(dpc_campaign_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dpc_campaign_tests PRIVATE dpc::dpc dpc::core dpc_campaign_lib doctest::doctest)
+dpc_set_warnings(dpc_campaign_tests)
+if(DPC_COVERAGE)
+  target_compile_options(dpc_campaign_tests PRIVATE -fprofile-update=atomic)
+endif()
+add_test(NAME unit_campaign COMMAND dpc_campaign_tests)
 
 # The heap ban, as its own executable: the Eigen check macros must match in every unit,
 # so the C API source is compiled in here with them.

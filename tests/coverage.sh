@@ -13,8 +13,9 @@
 # exceptions the only branches are the code's own decisions. The heap-ban test and the
 # command-line tests need exceptions and are not part of this run; they run no core line
 # the unit tests do not. The host-tool libraries the unit tests link keep exceptions and
-# are left out of the report. The campaign test calls the C API from threads, so the C
-# API's counters are atomic (core/CMakeLists.txt).
+# are left out of the report. The campaign test runs the core from threads, so its counters
+# and the C API's are atomic, the campaign test in an executable of its own
+# (tests/CMakeLists.txt, core/CMakeLists.txt).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -22,16 +23,17 @@ line_target=95
 branch_target=90
 
 cmake --preset coverage >/dev/null
-cmake --build --preset coverage -j2 --target dpc_tests
+cmake --build --preset coverage -j2 --target dpc_tests dpc_campaign_tests
 find build-coverage -name '*.gcda' -delete
-ctest --preset coverage -R '^unit$'
+ctest --preset coverage -R '^unit(_campaign)?$'
 
 mkdir -p build-coverage/coverage
 # Only the objects built without exceptions: the host-tool libraries the tests link keep
 # theirs (cmake/DpcHostTool.cmake), and their copies of core/'s inline code would bring
 # the exception edges back.
 report=(gcovr --root . --filter 'core/' --exclude-unreachable-branches
-        build-coverage/tests/CMakeFiles/dpc_tests.dir build-coverage/core/CMakeFiles/dpc.dir)
+        build-coverage/tests/CMakeFiles/dpc_tests.dir
+        build-coverage/tests/CMakeFiles/dpc_campaign_tests.dir build-coverage/core/CMakeFiles/dpc.dir)
 "${report[@]}" --txt -
 "${report[@]}" --branches --txt -
 "${report[@]}" --html-details build-coverage/coverage/index.html --print-summary \

@@ -7,13 +7,13 @@
 // by the command's jump, max over the second after the switch of |u(k) - u(k-1)|_inf (a
 // fresh init's bump comes partly at k_s + h, when its first prediction error is known), the
 // jump at k_s itself, and the peak angle tracking error over that second. Bumpless means:
-// the switch adds no transient of its own, so its jump is at least 5 times closer to (b)'s
-// (the command's own variation) than (a)'s is, and its tracking is never worse than (a)'s.
-// The peak error over the first second is mostly the plant's state at the switch, which no
-// controller changes within the 0.3 s delay; it is reported, and bounded by (a)'s.
-// Two instants: 45 s, where the disturbance is at its crest (a fresh estimate of 0 is
-// wrong by its full amplitude), and 50 s, a zero crossing (0 is right by luck, and X's
-// estimate lags most), where only the bound by (a) is claimed.
+// the switch adds no transient of its own, so its jumps (at k_s, and the largest over the
+// second) are at least 5 times closer to (b)'s (the command's own variation) than (a)'s
+// are, and its tracking is never worse than (a)'s. The peak error over the first second is
+// mostly the plant's state at the switch, which no controller changes within the 0.3 s
+// delay; it is reported, and bounded by (a)'s. Two instants: 45 s, where the disturbance is
+// at its crest (a fresh estimate of 0 is wrong by its full amplitude), and 50 s, a zero
+// crossing (0 is right by luck, so (a)'s jump at k_s is small, and X's estimate lags most).
 #include <doctest/doctest.h>
 
 #include <cstdio>
@@ -93,7 +93,7 @@ double command_distance(const Figures &a, const Figures &b) {
 }
 
 /// The figures of one switch, printed as a row of the table in docs/switching.md.
-void check_bumpless(const char *label, const dpc_config_t &from, const dpc_config_t &to, long k_s, bool crest) {
+void check_bumpless(const char *label, const dpc_config_t &from, const dpc_config_t &to, long k_s) {
     const Figures sw = run(from, to, Start::Switched, k_s), fresh = run(from, to, Start::FreshInit, k_s),
                   along = run(from, to, Start::NewAllAlong, k_s);
     std::printf("| %s at %ld s | %.2g / %.2g / %.2g | %.2g / %.2g / %.2g | %.3g / %.3g / %.3g | %.2g / %.2g |\n", label,
@@ -104,10 +104,8 @@ void check_bumpless(const char *label, const dpc_config_t &from, const dpc_confi
     CAPTURE(k_s);
     CHECK(sw.max_step <= fresh.max_step);
     CHECK(sw.peak_deg <= fresh.peak_deg);
-    if (crest) {
-        CHECK(std::fabs(sw.max_step - along.max_step) <= 0.2 * std::fabs(fresh.max_step - along.max_step));
-        CHECK(std::fabs(sw.jump - along.jump) <= 0.2 * std::fabs(fresh.jump - along.jump));
-    }
+    CHECK(std::fabs(sw.max_step - along.max_step) <= 0.2 * std::fabs(fresh.max_step - along.max_step));
+    CHECK(std::fabs(sw.jump - along.jump) <= 0.2 * std::fabs(fresh.jump - along.jump));
 }
 
 }  // namespace
@@ -116,8 +114,8 @@ TEST_CASE("bumpless: paper -> robust and back mid-scenario, the switch adds no t
     const dpc_config_t paper = design_config("paper.json"), robust = design_config("robust.json");
     std::printf("| switch | jump at k_s: switched / (a) / (b) | max jump over 1 s | peak error over 1 s [deg] | "
                 "max abs(u - u_b) over 1 s: switched / (a) |\n|---|---|---|---|---|\n");
-    check_bumpless("paper -> robust", paper, robust, 4500, true);
-    check_bumpless("robust -> paper", robust, paper, 4500, true);
-    check_bumpless("paper -> robust", paper, robust, 5000, false);
-    check_bumpless("robust -> paper", robust, paper, 5000, false);
+    check_bumpless("paper -> robust", paper, robust, 4500);
+    check_bumpless("robust -> paper", robust, paper, 4500);
+    check_bumpless("paper -> robust", paper, robust, 5000);
+    check_bumpless("robust -> paper", robust, paper, 5000);
 }

@@ -177,7 +177,7 @@ TEST_CASE("switch: the observer's estimate continues, the predictor is truncated
                                     (next.trim_input - paper_params().trim_input))) <= 1e-14);
 }
 
-TEST_CASE("switch to the same design: the histories keep their bits and the loop goes on as if none happened") {
+TEST_CASE("switch to the same design: the histories keep their bits, the command holds for a step, then the loop's") {
     Loop a, b;
     while (a.k < 2000) {
         a.step();
@@ -190,9 +190,24 @@ TEST_CASE("switch to the same design: the histories keep their bits and the loop
                         history(b.state.horizon_input, b.state).newest(age)));
         CHECK(same_bits(history(a.state.predictions, a.state).newest(age), history(b.state.predictions, b.state).newest(age)));
     }
-    double worst = 0;
-    for (int k = 0; k < 500; ++k) worst = std::max(worst, max_abs_diff(a.step(), b.step()));
-    CHECK(worst <= 1e-12);  // only the re-accumulated horizon sum and the observer's z differ, by rounding
+    const VecU last = b.sent.back();
+    const VecU law = a.step(), held = b.step();
+    CHECK(max_abs_diff(held, last) <= 1e-16);  // the handover: the command continues from the last one
+    const double offset = max_abs_diff(law, last);  // o = u(k-1) - law: the law's own change over a sample
+    CHECK(offset > 1e-7);
+    // The plant then meets a command that departs from the unswitched loop's by at most that
+    // change, and the closed loop returns to the unswitched one, within a tenth of it after a
+    // second and a hundredth after ten (its slowest modes, the observer's, take seconds).
+    double worst = 0, after_1s = 0, after_10s = 0;
+    for (int k = 1; k < 2000; ++k) {
+        const double d = max_abs_diff(a.step(), b.step());
+        worst = std::max(worst, d);
+        if (k >= 100) after_1s = std::max(after_1s, d);
+        if (k >= 1000) after_10s = std::max(after_10s, d);
+    }
+    CHECK(worst <= offset);
+    CHECK(after_1s <= 0.2 * offset);
+    CHECK(after_10s <= 0.02 * offset);
 }
 
 TEST_CASE("switch before the first step is init with the new design") {

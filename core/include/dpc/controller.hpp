@@ -78,6 +78,7 @@ public:
         VecU trim;
         VecU u_min, u_max;
         Scalar filter_pole = Scalar(0), filter_gain = Scalar(0);  ///< p and 1 - p of the robustness filter
+        Scalar handover_decay = Scalar(0);  ///< [-] h / (h + 1): a switch's handover offset kept per step
         Observer observer;
         Predictor predictor;
         Horizon horizon;
@@ -101,6 +102,10 @@ public:
         Recorded recorded;
         VecX state_used;       ///< the state the step used (measured or bridged)
         std::uint32_t dropouts = 0;  ///< consecutive bridged steps up to that one
+        /// [input units] added to the law's command: a design switch's handover, decaying.
+        /// -0 adds nothing, bit for bit, and stays -0: so it is whenever no switch has armed it.
+        VecU handover;
+        std::uint32_t handover_armed = 0;  ///< 1: a switch came before this step (design_switch.hpp)
     };
     /// The histories hold one slot more than the delay capacity: the spare one, which no step
     /// reads (they reach back Capacity - 1 pushes at most), is where a step writes its
@@ -178,6 +183,7 @@ public:
         c.u_max = p.u_max;
         c.filter_pole = p.filter_pole;
         c.filter_gain = Scalar(1) - p.filter_pole;
+        c.handover_decay = Scalar(p.delay_steps) / Scalar(p.delay_steps + 1);
         c.observer.configure(p.A, p.B, p.L);
         c.predictor.configure(p.sample_period_s, p.delay_steps, p.predictor_order, p.omega0_rad_s);
         c.horizon.configure(p.A, p.B, p.delay_steps);
@@ -196,6 +202,8 @@ public:
             l.recorded = Recorded{VecU::Zero(), VecU::Zero(), VecX::Zero(), VecU::Zero(), 0};
             l.state_used = VecX::Zero();
             l.dropouts = 0;
+            l.handover = VecU::Constant(Scalar(-0.0));
+            l.handover_armed = 0;
         }
         s.current = 0;
         s.history.reset();
@@ -321,7 +329,7 @@ private:
         next.recorded.chi = chi;
         VecU u;
         VecU &horizon_input = state_.horizon_input[fresh];
-        apply_law(c, chi, x_ref, Dhat, u_ff, u, state_.net_input[fresh], horizon_input, probe);
+        apply_law(c, now, next, chi, x_ref, Dhat, u_ff, u, state_.net_input[fresh], horizon_input, probe);
         probe += nonfinite_probe(xp) + nonfinite_probe(chi) + nonfinite_probe(horizon_input) +
                  nonfinite_probe(next.observer.z);
         advance_horizon_sum(c, now, next, s.horizon_input[past], horizon_input, probe);
@@ -331,6 +339,7 @@ private:
         next.recorded.steps = now.recorded.steps + (now.recorded.steps != UINT32_MAX ? 1u : 0u);
         next.state_used = x;
         next.dropouts = bridged ? now.dropouts + 1u : 0u;
+        next.handover_armed = 0;
         state_.current = 1u - s.current;
         state_.history.advance();
         u_out = u;
@@ -372,18 +381,29 @@ private:
         for (int r = 0; r < NX; ++r) xp(r) += held[r];
     }
 
-    /// (3e) u(k) = -K (chi(k) - x_d(k+h)) - Dhat(k) - M_d [+ u_ff], then saturation; the
-    /// applied u is what every history records: u + M_d, and w = u + M_d (+ Dhat in proposed).
+    /// (3e) u(k) = -K (chi(k) - x_d(k+h)) - Dhat(k) - M_d [+ u_ff] + o(k), then saturation;
+    /// the applied u is what every history records: u + M_d, and w = u + M_d (+ Dhat in
+    /// proposed). o is a design switch's handover: at the first step after a switch,
+    /// o = u(k-1) - (the new law), so that the command continues from the last one, and then
+    /// o(k+1) = h / (h + 1) o(k), the new design taking over within about the delay; the
+    /// controller's histories record the command as sent, offset included. Without a switch
+    /// o = -0, which adds nothing, bit for bit. The first step's choice is a select, not a
+    /// branch: every step does the same operations.
     template <typename RefVec>
-    DPC_ALWAYS_INLINE static void apply_law(const Constants &c, const VecX &chi, const Eigen::MatrixBase<RefVec> &x_ref,
-                                            const VecU &Dhat, const VecU *u_ff, VecU &u, VecU &net_input,
-                                            VecU &horizon_input, Scalar &probe) {
+    DPC_ALWAYS_INLINE static void apply_law(const Constants &c, const Latest &now, Latest &next, const VecX &chi,
+                                            const Eigen::MatrixBase<RefVec> &x_ref, const VecU &Dhat,
+                                            const VecU *u_ff, VecU &u, VecU &net_input, VecU &horizon_input,
+                                            Scalar &probe) {
         Scalar feedback[NU];
         mat_vec(c.K, chi - x_ref, feedback);  // the difference is formed term by term, not stored
+        const bool first_after_switch = now.handover_armed != 0u;
         DPC_UNROLL
         for (int i = 0; i < NU; ++i) {
             Scalar v = (-feedback[i] - Dhat(i)) - c.trim(i);
             if (u_ff != nullptr) v += (*u_ff)(i);
+            const Scalar offset = first_after_switch ? now.recorded.u(i) - v : now.handover(i);
+            v += offset;
+            next.handover(i) = c.handover_decay * offset;
             probe += Scalar(0) * v;  // an overflow must not hide behind the saturation
             v = v < c.u_min(i) ? c.u_min(i) : v;
             v = v > c.u_max(i) ? c.u_max(i) : v;

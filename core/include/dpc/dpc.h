@@ -140,9 +140,9 @@ dpc_status_t dpc_reference_lead(dpc_mode_t mode, uint16_t delay_steps, uint16_t 
  *  and the fixed part (which holds the histories' spare slot). The library checks at compile time that the controller fits with
  *  < 256 B to spare. */
 #if DPC_HORIZON_DIRECT
-#define DPC_STORAGE_BYTES ((120u * DPC_MAX_DELAY + 32u * (DPC_MAX_ORDER + 1u) + 1220u + 15u) / 16u * 16u)
+#define DPC_STORAGE_BYTES ((120u * DPC_MAX_DELAY + 32u * (DPC_MAX_ORDER + 1u) + 1256u + 15u) / 16u * 16u)
 #else
-#define DPC_STORAGE_BYTES ((48u * DPC_MAX_DELAY + 32u * (DPC_MAX_ORDER + 1u) + 1344u + 15u) / 16u * 16u)
+#define DPC_STORAGE_BYTES ((48u * DPC_MAX_DELAY + 32u * (DPC_MAX_ORDER + 1u) + 1380u + 15u) / 16u * 16u)
 #endif
 
 /** Every function taking a dpc_t checks that it sits on this boundary (DPC_ERR_MISALIGNED
@@ -257,11 +257,11 @@ dpc_status_t dpc_safe_command(const dpc_t *self, float u_out[3]);
  *  (three histories), 24 B per predictor term and the fixed part (with the histories'
  *  spare slot). */
 #if DPC_HORIZON_DIRECT
-#define DPC_CONSTANTS_BYTES ((72u * DPC_MAX_DELAY + 8u * (DPC_MAX_ORDER + 1u) + 808u + 15u) / 16u * 16u)
-#define DPC_STATE_BYTES ((48u * DPC_MAX_DELAY + 24u * (DPC_MAX_ORDER + 1u) + 384u + 15u) / 16u * 16u)
+#define DPC_CONSTANTS_BYTES ((72u * DPC_MAX_DELAY + 8u * (DPC_MAX_ORDER + 1u) + 812u + 15u) / 16u * 16u)
+#define DPC_STATE_BYTES ((48u * DPC_MAX_DELAY + 24u * (DPC_MAX_ORDER + 1u) + 416u + 15u) / 16u * 16u)
 #else
-#define DPC_CONSTANTS_BYTES ((8u * (DPC_MAX_ORDER + 1u) + 880u + 15u) / 16u * 16u)
-#define DPC_STATE_BYTES ((48u * DPC_MAX_DELAY + 24u * (DPC_MAX_ORDER + 1u) + 480u + 15u) / 16u * 16u)
+#define DPC_CONSTANTS_BYTES ((8u * (DPC_MAX_ORDER + 1u) + 884u + 15u) / 16u * 16u)
+#define DPC_STATE_BYTES ((48u * DPC_MAX_DELAY + 24u * (DPC_MAX_ORDER + 1u) + 512u + 15u) / 16u * 16u)
 #endif
 
 /** The constants of one controller: opaque, filled by dpc_constants_init, then read-only. */

@@ -301,8 +301,10 @@ dpc_status_t dpc_state_telemetry(const dpc_state_t *state, dpc_telemetry_t *out)
  *  them: the input histories under the new trim, the horizon sum under the new A and B, the
  *  observer so that its estimate dhat continues, the predictor's estimates truncated to the
  *  new order, and the filter from the correction last applied (so p = 0 -> p > 0 does not
- *  jump). Bumpless in this sense: the next command is the one the new design computes from
- *  the same physical past, not the one a fresh dpc_init would (docs/switching.md).
+ *  jump). And the command is handed over: the next step's command is the last one sent,
+ *  u(k-1), the new design's law plus the offset u(k-1) - law, and that offset then decays by
+ *  h / (h + 1) per step, so that the new design takes over within about the delay without a
+ *  jump (docs/switching.md).
  *  mode, delay_steps and T must stay: the delay is the plant's and does not change with a
  *  payload or a gain; a new mode or loop rate is a new controller (dpc_init).
  *  Init-time, not for every period: O(DPC_MAX_DELAY + h) vector operations and a

@@ -78,7 +78,7 @@ public:
         VecU trim;
         VecU u_min, u_max;
         Scalar filter_pole = Scalar(0), filter_gain = Scalar(0);  ///< p and 1 - p of the robustness filter
-        Scalar handover_decay = Scalar(0);  ///< [-] h / (h + 1): a switch's handover offset kept per step
+        Scalar handover_decay = Scalar(0);  ///< [-] h / (h + 1): the part of a switch's handover kept per step
         Observer observer;
         Predictor predictor;
         Horizon horizon;
@@ -102,10 +102,11 @@ public:
         Recorded recorded;
         VecX state_used;       ///< the state the step used (measured or bridged)
         std::uint32_t dropouts = 0;  ///< consecutive bridged steps up to that one
-        /// [input units] added to the law's command: a design switch's handover, decaying.
-        /// -0 adds nothing, bit for bit, and stays -0: so it is whenever no switch has armed it.
+        /// [input units] subtracted from the law's command: a design switch's handover, the new
+        /// law's lead over the last command sent, decaying. +0 (no switch) subtracts nothing,
+        /// bit for bit.
         VecU handover;
-        std::uint32_t handover_armed = 0;  ///< 1: a switch came before this step (design_switch.hpp)
+        Scalar handover_start = Scalar(0);  ///< [-] 1: a switch came before this step (design_switch.hpp), else 0
     };
     /// The histories hold one slot more than the delay capacity: the spare one, which no step
     /// reads (they reach back Capacity - 1 pushes at most), is where a step writes its
@@ -202,8 +203,8 @@ public:
             l.recorded = Recorded{VecU::Zero(), VecU::Zero(), VecX::Zero(), VecU::Zero(), 0};
             l.state_used = VecX::Zero();
             l.dropouts = 0;
-            l.handover = VecU::Constant(Scalar(-0.0));
-            l.handover_armed = 0;
+            l.handover = VecU::Zero();
+            l.handover_start = Scalar(0);
         }
         s.current = 0;
         s.history.reset();
@@ -339,7 +340,7 @@ private:
         next.recorded.steps = now.recorded.steps + (now.recorded.steps != UINT32_MAX ? 1u : 0u);
         next.state_used = x;
         next.dropouts = bridged ? now.dropouts + 1u : 0u;
-        next.handover_armed = 0;
+        next.handover_start = Scalar(0);
         state_.current = 1u - s.current;
         state_.history.advance();
         u_out = u;
@@ -381,14 +382,14 @@ private:
         for (int r = 0; r < NX; ++r) xp(r) += held[r];
     }
 
-    /// (3e) u(k) = -K (chi(k) - x_d(k+h)) - Dhat(k) - M_d [+ u_ff] + o(k), then saturation;
+    /// (3e) u(k) = -K (chi(k) - x_d(k+h)) - Dhat(k) - M_d [+ u_ff] - n(k), then saturation;
     /// the applied u is what every history records: u + M_d, and w = u + M_d (+ Dhat in
-    /// proposed). o is a design switch's handover: at the first step after a switch,
-    /// o = u(k-1) - (the new law), so that the command continues from the last one, and then
-    /// o(k+1) = h / (h + 1) o(k), the new design taking over within about the delay; the
-    /// controller's histories record the command as sent, offset included. Without a switch
-    /// o = -0, which adds nothing, bit for bit. The first step's choice is a select, not a
-    /// branch: every step does the same operations.
+    /// proposed). n is a design switch's handover: at the first step after a switch
+    /// (start = 1) n = (the new law) - u(k-1), so that the command continues from the last
+    /// one, and then n(k+1) = h / (h + 1) n(k), the new design taking over within about the
+    /// delay; the histories record the command as sent. Without a switch n = +0, which
+    /// subtracts nothing, bit for bit. The start is a 0/1 weight, not a branch, so that
+    /// every step does the same operations: n = n + start ((law - u(k-1)) - n).
     template <typename RefVec>
     DPC_ALWAYS_INLINE static void apply_law(const Constants &c, const Latest &now, Latest &next, const VecX &chi,
                                             const Eigen::MatrixBase<RefVec> &x_ref, const VecU &Dhat,
@@ -396,14 +397,14 @@ private:
                                             Scalar &probe) {
         Scalar feedback[NU];
         mat_vec(c.K, chi - x_ref, feedback);  // the difference is formed term by term, not stored
-        const bool first_after_switch = now.handover_armed != 0u;
+        const Scalar start = now.handover_start;
         DPC_UNROLL
         for (int i = 0; i < NU; ++i) {
             Scalar v = (-feedback[i] - Dhat(i)) - c.trim(i);
             if (u_ff != nullptr) v += (*u_ff)(i);
-            const Scalar offset = first_after_switch ? now.recorded.u(i) - v : now.handover(i);
-            v += offset;
-            next.handover(i) = c.handover_decay * offset;
+            const Scalar lead = now.handover(i) + start * ((v - now.recorded.u(i)) - now.handover(i));
+            v -= lead;
+            next.handover(i) = c.handover_decay * lead;
             probe += Scalar(0) * v;  // an overflow must not hide behind the saturation
             v = v < c.u_min(i) ? c.u_min(i) : v;
             v = v > c.u_max(i) ? c.u_max(i) : v;

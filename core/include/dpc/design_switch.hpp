@@ -17,9 +17,9 @@
 //     the padding invariant of disturbance_predictor.hpp);
 //   - the robustness filter: e_f := chi(k) - xp(k), the correction the last step applied,
 //     so that switching from p = 0 to p > 0 does not jump.
-// And the command is handed over: the first step after a switch adds to the new design's
-// law the offset o = u(k-1) - law, so that the command continues from the last one sent,
-// and o then decays by h / (h + 1) per step (controller.hpp, the control law). Re-formed
+// And the command is handed over: the first step after a switch subtracts from the new
+// design's law its lead n = law - u(k-1), so that the command continues from the last one
+// sent, and n then decays by h / (h + 1) per step (controller.hpp, the control law). Re-formed
 // estimates cannot make two designs' commands agree: their gains and their observers' lag
 // differ, and without the handover that difference is the switch's jump.
 //
@@ -126,7 +126,7 @@ void commit(const typename Controller::Constants &to, const Reformed<Controller>
         }
     }
     now.observer.z = r.observer_z;
-    now.handover_armed = 1;
+    now.handover_start = typename Controller::Scalar(1);
     for (typename Controller::Latest &l : s.latest) {
         l.predictor = r.xihat;
         if (corrects_prediction(to.mode)) l.filtered_error = r.applied_correction;

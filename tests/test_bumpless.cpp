@@ -25,18 +25,18 @@
 #include "sim/plant/discrete_plant.hpp"
 #include "sim/units.hpp"
 #include "support/paper_fixture.hpp"
+#include "support/shipped_files.hpp"
 
 using namespace dpc;
 using namespace dpc::test;
 
 namespace {
 
-const std::string kDesigns = std::string(DPC_SOURCE_DIR) + "/sim_host/design/designs/";
 constexpr long kAfter = 100;        ///< [samples] the second after the switch
 
 dpc_config_t design_config(const std::string &file) {
     sim::Study<double> design;
-    REQUIRE(sim::read_scheduled_design(kDesigns + file, design) == "");
+    REQUIRE(sim::read_scheduled_design(design_file(file), design) == "");
     dpc_config_t cfg;
     REQUIRE(sim::study_controller_config(design, cfg) == Status::Ok);
     return cfg;

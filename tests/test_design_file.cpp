@@ -17,6 +17,7 @@
 #include "riccati.hpp"
 #include "robust_search.hpp"
 #include "support/design_fixture.hpp"
+#include "support/shipped_files.hpp"
 
 using namespace dpc;
 using namespace dpc::test;
@@ -24,7 +25,6 @@ namespace dd = dpc::design;
 
 namespace {
 
-const std::string kDesigns = std::string(DPC_SOURCE_DIR) + "/sim_host/design/designs/";
 
 dd::BuiltDesign built_from(const std::string &path) {
     dd::DesignFile f;
@@ -56,7 +56,7 @@ std::string error_of(const std::string &name, const std::string &text) {
 }  // namespace
 
 TEST_CASE("paper.json reproduces Table II's gains and the paper configuration exactly") {
-    const dd::BuiltDesign b = built_from(kDesigns + "paper.json");
+    const dd::BuiltDesign b = built_from(design_file("paper.json"));
     ParamsD paper;
     REQUIRE(paper_controller_params(paper_heli_params<double>(), Discretization::Euler, paper) == Status::Ok);
     CHECK(b.design.K == paper_feedback_gain<double>());
@@ -72,7 +72,7 @@ TEST_CASE("paper.json reproduces Table II's gains and the paper configuration ex
 }
 
 TEST_CASE("paper.json's poles are MODEL.md section 6's") {
-    const dd::BuiltDesign b = built_from(kDesigns + "paper.json");
+    const dd::BuiltDesign b = built_from(design_file("paper.json"));
     CHECK(std::fabs(sorted_abs(b.design.A - b.design.B * b.design.K).back() - 0.997417) <= 0.5e-6);
     const Eigen::VectorXcd obs = (Eigen::Matrix3d::Identity() - b.design.L * b.design.B).eigenvalues();
     std::vector<double> mu;
@@ -87,7 +87,7 @@ TEST_CASE("paper.json's poles are MODEL.md section 6's") {
 
 TEST_CASE("lqr.json: K is the DARE's stabilizing solution, confirmed by Newton's method, and L places I - L B") {
     dd::DesignFile f;
-    REQUIRE(dd::read_design_file(kDesigns + "lqr.json", f) == "");
+    REQUIRE(dd::read_design_file(design_file("lqr.json"), f) == "");
     REQUIRE(f.lqr);
     REQUIRE(f.place_observer);
     dd::BuiltDesign b;
@@ -178,7 +178,7 @@ TEST_CASE("design-file mistakes are refused with a message naming the file and t
 }
 
 TEST_CASE("robust.json is the robust search's design that test_design_robust.cpp simulates at the edges") {
-    const dd::BuiltDesign b = built_from(kDesigns + "robust.json");
+    const dd::BuiltDesign b = built_from(design_file("robust.json"));
     const ParamsD searched = robust_json_design();  // the same rounded choice as test_design_robust.cpp
     CHECK((b.design.K - searched.K).cwiseAbs().maxCoeff() <= 1e-15);  // K's rows written as decimal products
     CHECK(b.design.L == searched.L);

@@ -14,6 +14,7 @@
 #include "input_margins.hpp"
 #include "margins.hpp"
 #include "support/design_fixture.hpp"
+#include "support/shipped_files.hpp"
 #include "tracking.hpp"
 
 using namespace dpc;
@@ -25,7 +26,7 @@ namespace {
 const dd::DesignFile &recommended_file() {
     static const dd::DesignFile f = [] {
         dd::DesignFile file;
-        REQUIRE(dd::read_design_file(std::string(DPC_SOURCE_DIR) + "/sim_host/design/designs/recommended.json", file) == "");
+        REQUIRE(dd::read_design_file(dpc::test::design_file("recommended.json"), file) == "");
         return file;
     }();
     return f;

@@ -12,20 +12,16 @@
 #include "sim/study_controller.hpp"
 #include "simulation.hpp"
 #include "study_file.hpp"
+#include "support/shipped_files.hpp"
 #include "support/temp_files.hpp"
 
 using namespace dpc;
 using namespace dpc::sim;
 namespace fs = std::filesystem;
 using dpc::test::fresh_temp_dir;
+using dpc::test::kDesigns;
+using dpc::test::kScenarios;
 using dpc::test::write_text;
-
-namespace {
-
-const fs::path kScenarios = fs::path(DPC_SOURCE_DIR) / "sim_host" / "scenarios";
-const fs::path kDesigns = fs::path(DPC_SOURCE_DIR) / "sim_host" / "design" / "designs";
-
-}  // namespace
 
 TEST_CASE("design_switch.json: paper -> robust at 40 s -> paper at 70 s, each switch at its sample") {
     LoadedStudy s;

@@ -14,17 +14,17 @@
 #include "sim/paper_study.hpp"
 #include "simulation.hpp"
 #include "study_file.hpp"
+#include "support/shipped_files.hpp"
 #include "support/temp_files.hpp"
 
 using namespace dpc;
 using namespace dpc::sim;
 namespace fs = std::filesystem;
 using dpc::test::fresh_temp_dir;
+using dpc::test::kScenarios;
 using dpc::test::write_text;
 
 namespace {
-
-const fs::path kScenarios = fs::path(DPC_SOURCE_DIR) / "sim_host" / "scenarios";
 
 long first_difference(const SimResult &a, const SimResult &b) {
     if (a.samples.size() != b.samples.size()) return -2;

@@ -102,9 +102,9 @@ public:
         Recorded recorded;
         VecX state_used;       ///< the state the step used (measured or bridged)
         std::uint32_t dropouts = 0;  ///< consecutive bridged steps up to that one
-        /// [input units] subtracted from the law's command: a design switch's handover, the new
-        /// law's lead over the last command sent, decaying. +0 (no switch) subtracts nothing,
-        /// bit for bit.
+        /// [input units] a design switch's handover: the new law's lead over the last command
+        /// sent, decaying, which the step subtracts from the law's command (and -u(k-1) from
+        /// a switch to its first step). +0 (no switch) subtracts nothing, bit for bit.
         VecU handover;
         Scalar handover_start = Scalar(0);  ///< [-] 1: a switch came before this step (design_switch.hpp), else 0
     };
@@ -389,7 +389,8 @@ private:
     /// one, and then n(k+1) = h / (h + 1) n(k), the new design taking over within about the
     /// delay; the histories record the command as sent. Without a switch n = +0, which
     /// subtracts nothing, bit for bit. The start is a 0/1 weight, not a branch, so that
-    /// every step does the same operations: n = n + start ((law - u(k-1)) - n).
+    /// every step does the same operations: n = start law + (the handover kept), where the
+    /// switch left -u(k-1) as the handover kept.
     template <typename RefVec>
     DPC_ALWAYS_INLINE static void apply_law(const Constants &c, const Latest &now, Latest &next, const VecX &chi,
                                             const Eigen::MatrixBase<RefVec> &x_ref, const VecU &Dhat,
@@ -402,7 +403,7 @@ private:
         for (int i = 0; i < NU; ++i) {
             Scalar v = (-feedback[i] - Dhat(i)) - c.trim(i);
             if (u_ff != nullptr) v += (*u_ff)(i);
-            const Scalar lead = now.handover(i) + start * ((v - now.recorded.u(i)) - now.handover(i));
+            const Scalar lead = start * v + now.handover(i);
             v -= lead;
             next.handover(i) = c.handover_decay * lead;
             probe += Scalar(0) * v;  // an overflow must not hide behind the saturation

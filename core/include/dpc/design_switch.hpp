@@ -126,6 +126,7 @@ void commit(const typename Controller::Constants &to, const Reformed<Controller>
         }
     }
     now.observer.z = r.observer_z;
+    now.handover = -now.recorded.u;  // the next step's lead is then its law - u(k-1)
     now.handover_start = typename Controller::Scalar(1);
     for (typename Controller::Latest &l : s.latest) {
         l.predictor = r.xihat;

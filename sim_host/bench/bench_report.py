@@ -126,7 +126,7 @@ def flops_per_step(h, r, max_order, mode="proposed", horizon="constant-time"):
         horizon = mac(NX * NX) + 2 * NX + 2 * mac(NX * NX) + NX + 2 * mac(NX * NU)
     chi = 3 * NX if mode in ("proposed", "corrected") else 0
     law = NX + mac(NU * NX) + 2 * NU + NU + (NU if mode == "proposed" else 0)
-    law += NU * (1 + 1 + mac(1) + 1 + 1)  # the switch's handover: law - u(k-1), - n, n + start (.), - n, decay
+    law += NU * (mac(1) + 1 + 1)  # the switch's handover: start law + n, - n, its decay
     checks = mac(2 * NX + NU + NX + NX + NU + NU + (NU * (r + 1) if mode == "proposed" else 0))
     algorithm = dob + predictor + horizon + chi + law
     return {"algorithm": algorithm, "checks": checks}
@@ -147,13 +147,13 @@ def step_floor(r):
     horizon = NX * NX + 2 * NX + 2 * NX * NX + NX + 2 * NX * NU  # A^h x + (P + R); A P, A R, keep, A^h B, B
     correction = 2 * NX  # x - xp(k-h), xp + that
     law = NX + NU * NX + 2 * NU + NU + NU + 2 * NU  # chi - x_d, K (.), - Dhat - M_d, + M_d, + Dhat, the clamps
-    handover = 5 * NU  # the switch's handover: law - u(k-1), - n, n + start (.), - n, its decay
+    handover = 3 * NU  # the switch's handover: start law + n, - n, its decay
     probes = 2 * NX + NX + NX + NU + NU + NU * t + 2 * NX + NU  # x, x_ref, xp, chi, w, z, xihat', P + R, u
     fp = observer + predictor + horizon + correction + law + handover + probes
     coefficients = (NX * NX + 2 * NU * NX + NU * NU + 2 * t + 1 + NU * NX + 3 * NU + NX * NX + 2 * NX * NU + 4
                     + 1)  # the handover's decay
     state_read = (2 * NX + 2 * NX + NU + 1 + NU * t + NU + NX + NU + 5  # x, x_ref, P, R, z, xihat, inputs, xp(k-h), words
-                  + 2 * NU + 1)  # the handover: u(k-1), n, start
+                  + NU + 1)  # the handover: n, start
     stores = NX + 2 * NU + NX + 2 * NU + 2 * NU + NU + 1 + NU * t + 2 * NX + 2 + NX + 4 + NU + 1  # ..., n, start
     return {"fp": fp, "loads": coefficients + state_read, "stores": stores}
 
